@@ -1,0 +1,1 @@
+"""fprimepy's component library: ``svc`` (framework services) and ``demo`` (the reference deployment)."""

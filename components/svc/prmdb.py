@@ -1,0 +1,166 @@
+"""The parameter database (F Prime's ``Svc.PrmDb``), stored in F Prime's file format.
+
+The file is a big-endian CRC32 of the records (``zlib.crc32(records) ^ 0xFFFFFFFF``, as fprime-gds's
+``fprime-prm-write`` writes it), then one record per parameter: ``0xA5``, a U32 record size
+(4 + value size), the U32 parameter id and the serialized value. It is written atomically (a
+temporary file, fsync, rename). A damaged file is reported with an event and the table starts empty,
+so every component uses its defaults.
+"""
+
+from __future__ import annotations
+
+import os
+import struct
+import tempfile
+import zlib
+from pathlib import Path
+from typing import Any
+
+from fprimepy import U32, ActiveComponent, ParamValid, Severity, String, async_input, command, event, guarded_input
+from fprimepy.core.fw import PrmGet, PrmSet
+
+__all__ = ("PrmDb", "read_parameter_file", "write_parameter_file")
+
+DELIMITER = 0xA5
+
+
+class ParameterFileError(ValueError):
+    """A parameter file could not be read; ``stage`` says what was wrong."""
+
+    def __init__(self, stage: str, record: int) -> None:
+        self.stage, self.record = stage, record
+        super().__init__(f"{stage} (record {record})")
+
+
+def encode_parameters(table: dict[int, bytes]) -> bytes:
+    records = b"".join(
+        struct.pack(">BII", DELIMITER, 4 + len(value), pid) + value for pid, value in sorted(table.items())
+    )
+    return struct.pack(">I", zlib.crc32(records) ^ 0xFFFFFFFF) + records
+
+
+def decode_parameters(data: bytes) -> dict[int, bytes]:
+    """The table in a parameter file's bytes.
+
+    Raises:
+        ParameterFileError: if the CRC, a delimiter or a record size is wrong.
+    """
+    if len(data) < 4:
+        raise ParameterFileError("file shorter than its CRC", 0)
+    (crc,) = struct.unpack_from(">I", data)
+    records = data[4:]
+    if zlib.crc32(records) ^ 0xFFFFFFFF != crc:
+        raise ParameterFileError("CRC mismatch", 0)
+    table: dict[int, bytes] = {}
+    offset, number = 0, 0
+    while offset < len(records):
+        number += 1
+        if len(records) - offset < 9:
+            raise ParameterFileError("truncated record header", number)
+        delimiter, size, pid = struct.unpack_from(">BII", records, offset)
+        if delimiter != DELIMITER:
+            raise ParameterFileError(f"bad delimiter {delimiter:#x}", number)
+        if size < 4 or offset + 5 + size > len(records):
+            raise ParameterFileError(f"bad record size {size}", number)
+        table[pid] = records[offset + 9 : offset + 5 + size]
+        offset += 5 + size
+    return table
+
+
+def read_parameter_file(path: Path) -> dict[int, bytes]:
+    return decode_parameters(path.read_bytes())
+
+
+def write_parameter_file(path: Path, table: dict[int, bytes]) -> None:
+    """Write atomically: a temporary file in the same folder, fsync, rename, fsync the folder."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(encode_parameters(table))
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    dir_fd = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(dir_fd)
+    finally:
+        os.close(dir_fd)
+
+
+class PrmDb(ActiveComponent):
+    """Holds every parameter's serialized value; ``PRM_SAVE_FILE`` writes them to ``path``."""
+
+    def __init__(self, name: str, *, path: str | None = None, save_on_shutdown: bool = True, **kwargs: Any) -> None:
+        super().__init__(name, **kwargs)
+        self.path = Path(path) if path else None
+        self.save_on_shutdown = save_on_shutdown
+        self.table: dict[int, bytes] = {}
+        self._dirty = False
+
+    def setup(self) -> None:
+        """Read the file before the components load their parameters (F Prime's readParameters phase)."""
+        if self.path is None or not self.path.exists():
+            return
+        try:
+            self.table = read_parameter_file(self.path)
+        except ParameterFileError as exc:
+            self.table = {}
+            self.PrmFileReadError(str(self.path), exc.stage, exc.record)
+            return
+        except OSError as exc:
+            self.table = {}
+            self.PrmFileReadError(str(self.path), exc.strerror or str(exc), 0)
+            return
+        self.PrmFileLoadComplete(len(self.table))
+
+    @guarded_input(PrmGet, size=32)
+    def getPrm(self, index: int, id: int) -> tuple[ParamValid, bytes]:
+        value = self.table.get(id)
+        if value is None:
+            return ParamValid.INVALID, b""
+        return ParamValid.VALID, value
+
+    @async_input(PrmSet, size=32, queue_full="block")
+    def setPrm(self, index: int, id: int, value: bytes) -> None:
+        added = id not in self.table
+        self.table[id] = bytes(value)
+        self._dirty = True
+        if added:
+            self.PrmIdAdded(id)
+        else:
+            self.PrmIdUpdated(id)
+
+    @command(opcode=0, kind="async")
+    def PRM_SAVE_FILE(self) -> None:
+        """Write every parameter to the parameter file."""
+        self._save()
+
+    def _save(self) -> None:
+        if self.path is None:
+            raise ValueError(f"{self.name} has no parameter file path")
+        write_parameter_file(self.path, self.table)
+        self._dirty = False
+        self.PrmFileSaveComplete(len(self.table))
+
+    def shutdown(self) -> None:
+        if self.save_on_shutdown and self._dirty and self.path is not None:
+            self._save()
+
+    @event(Severity.WARNING_HI, "Parameter file {} unreadable: {} at record {}; using defaults", id=0)
+    def PrmFileReadError(self, file: String[200], stage: String[80], record: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "Parameter file loaded: {} records", id=1)
+    def PrmFileLoadComplete(self, records: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "Parameter file saved: {} records", id=2)
+    def PrmFileSaveComplete(self, records: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_LO, "Parameter id {x} added", id=3)
+    def PrmIdAdded(self, id: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_LO, "Parameter id {x} updated", id=4)
+    def PrmIdUpdated(self, id: U32) -> None: ...

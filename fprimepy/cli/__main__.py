@@ -1,0 +1,5 @@
+import sys
+
+from fprimepy.cli import main
+
+sys.exit(main())

@@ -1,0 +1,23 @@
+"""``fprimepy check TOPOLOGY``: validate a topology and print its summary."""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("check", help="validate a topology file and print a summary")
+    p.add_argument("topology", help="topology YAML file")
+    p.set_defaults(func=_check)
+
+
+def _check(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from fprimepy.topology import load_topology
+
+    topology = load_topology(args.topology)
+    Console(highlight=False).print(topology)
+    return 0

@@ -1,0 +1,163 @@
+"""``fprimepy synth``: decide a specification and write its strategy automaton.
+
+    fprimepy synth SPEC [-o strategy.aut] [--format aut|json|dot] [--semantics standard|robotics]
+                        [--realizability-only] [--backend cudd|autoref] [--no-verify]
+    fprimepy synth --slugsin FILE ...      (a slugs input file instead of a specification)
+    fprimepy synth --json FILE ...         (a JSON game, the corpus's format)
+    fprimepy synth explain SPEC            (interactive explanation of an unrealizable spec)
+
+Exit codes: 0 realizable, 3 unrealizable, 2 bad input, 1 the strategy failed verification.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from fprimepy.errors import InputError, Location, RuntimeFault
+
+if TYPE_CHECKING:
+    from fprimepy.logic import GR1Game
+
+__all__ = ("register",)
+
+_FORMATS = ("aut", "json", "dot")
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser(
+        "synth",
+        help="decide a specification's realizability and synthesize its strategy",
+        description=__doc__.splitlines()[0] if __doc__ else None,
+    )
+    p.add_argument(
+        "spec",
+        nargs="*",
+        metavar="SPEC",
+        help="the specification file (or 'explain SPEC')",
+    )
+    source = p.add_mutually_exclusive_group()
+    source.add_argument("--slugsin", metavar="FILE", help="read a slugs .slugsin game instead")
+    source.add_argument("--json", metavar="FILE", help="read a JSON game (corpus format) instead")
+    p.add_argument("-o", "--output", metavar="FILE", help="write the strategy automaton here")
+    p.add_argument(
+        "--format",
+        choices=_FORMATS,
+        help="automaton format (default: from the output file's suffix, else aut)",
+    )
+    p.add_argument("--semantics", choices=("standard", "robotics"), default="standard")
+    p.add_argument(
+        "--realizability-only", action="store_true", help="decide only; extract no strategy"
+    )
+    p.add_argument("--backend", choices=("cudd", "autoref"), help="BDD library (default: fastest)")
+    p.add_argument("--no-reorder", action="store_true", help="switch off CUDD dynamic reordering")
+    p.add_argument("--no-verify", action="store_true", help="skip the independent verifier")
+    p.add_argument("--symbolic", metavar="FILE", help="also dump the symbolic strategy (dd JSON)")
+    p.set_defaults(func=run)
+
+
+def _optional(module: str, name: str) -> Any | None:
+    """``module.name``, imported when first needed (keeps ``fprimepy --help`` fast), or None."""
+    try:
+        return getattr(importlib.import_module(module), name)
+    except (ImportError, AttributeError):
+        return None
+
+
+def _late(module: str, name: str) -> Any:
+    """``module.name``, imported when first needed.
+
+    Raises:
+        RuntimeFault: if this installation lacks it.
+    """
+    found = _optional(module, name)
+    if found is None:
+        raise RuntimeFault(f"{module}.{name} is not available in this installation")
+    return found
+
+
+def _load_game(args: argparse.Namespace, spec: str | None) -> GR1Game:
+    if args.slugsin:
+        from fprimepy.synth import read_slugsin
+
+        return read_slugsin(args.slugsin)
+    if args.json:
+        from fprimepy.synth import read_game_json
+
+        return read_game_json(args.json)
+    if spec is None:
+        raise InputError("synth: give a SPEC file, --slugsin FILE or --json FILE")
+    if not Path(spec).is_file():
+        raise InputError(f"no such file: {spec}", Location(spec))
+    game: GR1Game = _late("fprimepy.spec", "compile_path")(spec).game
+    return game
+
+
+def _format_of(args: argparse.Namespace) -> str:
+    if args.format:
+        return str(args.format)
+    if args.output:
+        suffix = Path(args.output).suffix.lstrip(".").lower()
+        if suffix in _FORMATS:
+            return suffix
+    return "aut"
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from fprimepy.cli import EXIT_FAILURE, EXIT_OK, EXIT_UNREALIZABLE
+    from fprimepy.synth import solve
+
+    console = Console(highlight=False, soft_wrap=True)
+    positional: list[str] = list(args.spec)
+    explain = bool(positional) and positional[0] == "explain"
+    if explain:
+        positional = positional[1:]
+    if len(positional) > 1:
+        raise InputError(f"synth: one SPEC file expected, got {len(positional)}")
+    if positional and (args.slugsin or args.json):
+        raise InputError("synth: give either SPEC or --slugsin/--json, not both")
+    game = _load_game(args, positional[0] if positional else None)
+    if explain:
+        _late("fprimepy.synth.diagnosis", "explain")(game, semantics=args.semantics)
+        return EXIT_OK
+    solution = solve(
+        game,
+        semantics=args.semantics,
+        backend=args.backend,
+        reorder=not args.no_reorder,
+        progress=True,
+    )
+    console.print(solution)
+    if not solution.realizable:
+        diagnose = _optional("fprimepy.synth.diagnosis", "diagnose")
+        if diagnose is not None:
+            console.print(diagnose(game, semantics=args.semantics))
+        return EXIT_UNREALIZABLE
+    if args.symbolic:
+        solution.dump_strategy(args.symbolic)
+        console.print(f"symbolic strategy written to {args.symbolic}")
+    if args.realizability_only:
+        return EXIT_OK
+    automaton = solution.strategy()
+    console.print(
+        f"strategy: {len(automaton)} states, {len(automaton.initial)} initial "
+        f"({solution.stats.strategy_s:.3f} s)"
+    )
+    if not args.no_verify:
+        verify = _optional("fprimepy.verify", "verify")
+        if verify is None:
+            console.print("verification skipped: fprimepy.verify is not available")
+        else:
+            report = verify(game, automaton, semantics=args.semantics)
+            console.print(report)
+            if not report.ok:
+                return EXIT_FAILURE
+    if args.output:
+        write_automaton = _late("fprimepy.synth.formats", "write_automaton")
+        write_automaton(automaton, args.output, format=_format_of(args))
+        console.print(f"strategy written to {args.output}")
+    return EXIT_OK

@@ -1,0 +1,139 @@
+"""The runtime's clock: every timer, rate group and simulator step waits on it.
+
+:class:`RealClock` follows the event loop's monotonic time. :class:`VirtualClock` only moves when told
+to (:meth:`VirtualClock.advance`) or, with ``autojump=True``, jumps to the next deadline whenever every
+task is blocked (as trio's ``MockClock(autojump_threshold=0)``), so that simulations run faster than
+real time and tests are deterministic.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import heapq
+import itertools
+from abc import ABC, abstractmethod
+
+__all__ = ("Clock", "RealClock", "VirtualClock", "settle")
+
+
+class Clock(ABC):
+    """A source of time in seconds and a way to sleep until a moment of it."""
+
+    @abstractmethod
+    def now(self) -> float:
+        """Seconds since the clock's epoch (the deployment's start for the virtual clock)."""
+
+    @abstractmethod
+    async def sleep_until(self, deadline: float) -> None:
+        """Return once :meth:`now` is at least ``deadline``."""
+
+    async def sleep(self, seconds: float) -> None:
+        await self.sleep_until(self.now() + max(0.0, seconds))
+
+
+class RealClock(Clock):
+    """Wall-clock time, read from the running event loop's monotonic clock."""
+
+    def __init__(self) -> None:
+        self._epoch: float | None = None
+
+    def now(self) -> float:
+        t = asyncio.get_running_loop().time()
+        if self._epoch is None:
+            self._epoch = t
+        return t - self._epoch
+
+    async def sleep_until(self, deadline: float) -> None:
+        await asyncio.sleep(max(0.0, deadline - self.now()))
+
+
+def _ready_count(loop: asyncio.AbstractEventLoop) -> int:
+    ready = getattr(loop, "_ready", None)
+    return len(ready) if ready is not None else 0
+
+
+async def settle(max_rounds: int = 10_000) -> None:
+    """Yield to the event loop until no callback is ready to run (every task waits on something)."""
+    loop = asyncio.get_running_loop()
+    for _ in range(max_rounds):
+        await asyncio.sleep(0)
+        if _ready_count(loop) == 0:
+            await asyncio.sleep(0)
+            if _ready_count(loop) == 0:
+                return
+
+
+class VirtualClock(Clock):
+    """Time that moves only when advanced. Sleepers are woken in deadline order (FIFO among equals)."""
+
+    def __init__(self, start: float = 0.0, *, autojump: bool = False) -> None:
+        self._now = start
+        self._sleepers: list[tuple[float, int, asyncio.Future[None]]] = []
+        self._seq = itertools.count()
+        self.autojump = autojump
+        self._added = asyncio.Event()
+
+    def now(self) -> float:
+        return self._now
+
+    @property
+    def next_deadline(self) -> float | None:
+        """The earliest deadline anyone sleeps until, or ``None``."""
+        self._drop_cancelled()
+        return self._sleepers[0][0] if self._sleepers else None
+
+    def _drop_cancelled(self) -> None:
+        while self._sleepers and self._sleepers[0][2].done():
+            heapq.heappop(self._sleepers)
+
+    async def sleep_until(self, deadline: float) -> None:
+        if deadline <= self._now:
+            await asyncio.sleep(0)
+            return
+        fut: asyncio.Future[None] = asyncio.get_running_loop().create_future()
+        heapq.heappush(self._sleepers, (deadline, next(self._seq), fut))
+        self._added.set()
+        await fut
+
+    def _wake_due(self) -> bool:
+        woke = False
+        while self._sleepers and self._sleepers[0][0] <= self._now:
+            _, _, fut = heapq.heappop(self._sleepers)
+            if not fut.done():
+                fut.set_result(None)
+                woke = True
+        return woke
+
+    async def advance(self, seconds: float) -> None:
+        """Move time forward by ``seconds``, waking each sleeper at its own deadline, in order.
+
+        Between deadlines the event loop runs until every task is blocked again, so that the
+        consequences of each wake-up happen before the next one.
+        """
+        target = self._now + seconds
+        await settle()
+        while True:
+            self._drop_cancelled()
+            if not self._sleepers or self._sleepers[0][0] > target:
+                break
+            self._now = max(self._now, self._sleepers[0][0])
+            self._wake_due()
+            await settle()
+        self._now = target
+        await settle()
+
+    async def run_autojump(self) -> None:
+        """Jump to the next deadline whenever every other task is blocked; runs until cancelled.
+
+        The deployment runs this in its own task group when its clock is virtual and autojumping, so
+        a simulation runs as fast as the machine allows while keeping the order of events.
+        """
+        while True:
+            await settle()
+            deadline = self.next_deadline
+            if deadline is None:
+                self._added.clear()
+                await self._added.wait()
+                continue
+            self._now = max(self._now, deadline)
+            self._wake_due()

@@ -1,0 +1,138 @@
+"""F Prime's serializable types as Python type annotations, and their big-endian serialization.
+
+Write ``U32``, ``F32``, ``String[40]`` ... in port, command, event, telemetry and parameter signatures.
+Each is an ``Annotated`` alias: pydantic validates its range, :func:`fw_type_of` tells the F Prime
+type name, and :func:`serialize` / :func:`deserialize` write and read F Prime's wire format
+(big-endian; strings as a U16 length then UTF-8 bytes; enums as I32, bool as one byte).
+
+Plain ``int`` is ``I64``, ``float`` is ``F64``, ``str`` is ``string size 80``, an ``enum.IntEnum``
+subclass is an F Prime enum.
+"""
+
+from __future__ import annotations
+
+import enum
+import struct
+from dataclasses import dataclass
+from typing import Annotated, Any, get_args, get_origin
+
+from annotated_types import Interval, MaxLen
+
+__all__ = (
+    "F32",
+    "F64",
+    "I8",
+    "I16",
+    "I32",
+    "I64",
+    "U8",
+    "U16",
+    "U32",
+    "U64",
+    "FwType",
+    "String",
+    "deserialize",
+    "fw_type_of",
+    "serialize",
+)
+
+
+@dataclass(frozen=True)
+class FwType:
+    """The F Prime type behind an annotation: its FPP name and struct format (``""`` for strings)."""
+
+    name: str
+    fmt: str = ""
+    size: int = 0  # strings: the maximum length
+
+    @property
+    def is_string(self) -> bool:
+        return self.name == "string"
+
+
+def _int(name: str, fmt: str, lo: int, hi: int) -> Any:
+    return Annotated[int, Interval(ge=lo, le=hi), FwType(name, fmt)]
+
+
+U8 = _int("U8", ">B", 0, 2**8 - 1)
+U16 = _int("U16", ">H", 0, 2**16 - 1)
+U32 = _int("U32", ">I", 0, 2**32 - 1)
+U64 = _int("U64", ">Q", 0, 2**64 - 1)
+I8 = _int("I8", ">b", -(2**7), 2**7 - 1)
+I16 = _int("I16", ">h", -(2**15), 2**15 - 1)
+I32 = _int("I32", ">i", -(2**31), 2**31 - 1)
+I64 = _int("I64", ">q", -(2**63), 2**63 - 1)
+F32 = Annotated[float, FwType("F32", ">f")]
+F64 = Annotated[float, FwType("F64", ">d")]
+
+
+class String:
+    """``String[40]``: an F Prime ``string size 40``."""
+
+    def __class_getitem__(cls, size: int) -> Any:
+        return Annotated[str, MaxLen(size), FwType("string", "", size)]
+
+
+_PLAIN: dict[Any, FwType] = {
+    int: FwType("I64", ">q"),
+    float: FwType("F64", ">d"),
+    bool: FwType("bool", ">?"),
+    str: FwType("string", "", 80),
+}
+
+
+def fw_type_of(annotation: Any) -> FwType:
+    """The F Prime type of an annotation (``U32``, ``bool``, an ``IntEnum`` subclass ...).
+
+    Raises:
+        TypeError: if the annotation has no F Prime equivalent.
+    """
+    if get_origin(annotation) is Annotated:
+        for meta in get_args(annotation)[1:]:
+            if isinstance(meta, FwType):
+                return meta
+        return fw_type_of(get_args(annotation)[0])
+    if isinstance(annotation, type) and issubclass(annotation, enum.IntEnum):
+        return FwType(annotation.__name__, ">i")
+    if annotation in _PLAIN:
+        return _PLAIN[annotation]
+    raise TypeError(f"{annotation!r} is not an F Prime serializable type")
+
+
+def base_type(annotation: Any) -> Any:
+    """The Python type under an annotation (``int`` for ``U32``)."""
+    if get_origin(annotation) is Annotated:
+        return get_args(annotation)[0]
+    return annotation
+
+
+def serialize(annotation: Any, value: Any) -> bytes:
+    """``value`` in F Prime's big-endian wire format for the type ``annotation``."""
+    t = fw_type_of(annotation)
+    if t.is_string:
+        data = str(value).encode("utf-8")[: t.size or None]
+        return struct.pack(">H", len(data)) + data
+    return struct.pack(t.fmt, int(value) if t.fmt == ">i" else value)
+
+
+def deserialize(annotation: Any, data: bytes, offset: int = 0) -> tuple[Any, int]:
+    """Read a value of type ``annotation`` at ``offset``; returns it and the offset after it.
+
+    Raises:
+        ValueError: if ``data`` is too short or the value is not valid for the type.
+    """
+    t = fw_type_of(annotation)
+    try:
+        if t.is_string:
+            (length,) = struct.unpack_from(">H", data, offset)
+            start = offset + 2
+            if start + length > len(data):
+                raise ValueError(f"string of {length} bytes runs past the end of the buffer")
+            return data[start : start + length].decode("utf-8"), start + length
+        (value,) = struct.unpack_from(t.fmt, data, offset)
+    except struct.error as exc:
+        raise ValueError(f"buffer too short for {t.name} at byte {offset}") from exc
+    py = base_type(annotation)
+    if isinstance(py, type) and issubclass(py, enum.IntEnum):
+        value = py(value)
+    return value, offset + struct.calcsize(t.fmt)

@@ -1,0 +1,48 @@
+"""The logic shared by the specification front end and the synthesizer.
+
+Formulas (:mod:`fprimepy.logic.formula`), the GR(1) game (:mod:`fprimepy.logic.game`) and explicit
+strategy automata (:mod:`fprimepy.logic.automaton`). This package depends on nothing else in fprimepy.
+"""
+
+from fprimepy.logic.automaton import Automaton, AutState
+from fprimepy.logic.formula import (
+    FALSE,
+    TRUE,
+    And,
+    Const,
+    Formula,
+    Iff,
+    Implies,
+    Next,
+    Not,
+    Or,
+    Var,
+    conj,
+    disj,
+)
+from fprimepy.logic.game import Conjunct, GR1Game, Origin, RegionEncoding
+from fprimepy.logic.types import Valuation, VarName
+
+__all__ = (
+    "FALSE",
+    "TRUE",
+    "And",
+    "AutState",
+    "Automaton",
+    "Conjunct",
+    "Const",
+    "Formula",
+    "GR1Game",
+    "Iff",
+    "Implies",
+    "Next",
+    "Not",
+    "Or",
+    "Origin",
+    "RegionEncoding",
+    "Valuation",
+    "Var",
+    "VarName",
+    "conj",
+    "disj",
+)

@@ -1,0 +1,191 @@
+"""Propositional formulas with a one-step ``next`` operator: the body of every GR(1) conjunct.
+
+The temporal operators ``[]`` and ``[]<>`` are not part of the tree: a :class:`~fprimepy.logic.game.GR1Game`
+keeps its safety and liveness conjuncts in separate parts, so a conjunct's formula only needs the
+current-state variables and their ``next`` values.
+
+Formulas are frozen dataclasses, hashable and comparable; :func:`str` prints them in LTLMoP's infix
+syntax (``!``, ``&``, ``|``, ``->``, ``<->``, ``next(...)``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from typing import TypeAlias
+
+__all__ = (
+    "FALSE",
+    "TRUE",
+    "And",
+    "Const",
+    "Formula",
+    "Iff",
+    "Implies",
+    "Next",
+    "Not",
+    "Or",
+    "Var",
+    "conj",
+    "disj",
+    "evaluate",
+    "variables",
+)
+
+
+@dataclass(frozen=True)
+class Const:
+    value: bool
+
+    def __str__(self) -> str:
+        return "TRUE" if self.value else "FALSE"
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+
+    def __str__(self) -> str:
+        return self.name
+
+
+@dataclass(frozen=True)
+class Next:
+    arg: Formula
+
+    def __str__(self) -> str:
+        return f"next({self.arg})"
+
+
+@dataclass(frozen=True)
+class Not:
+    arg: Formula
+
+    def __str__(self) -> str:
+        return f"!{_wrap(self.arg)}"
+
+
+@dataclass(frozen=True)
+class And:
+    args: tuple[Formula, ...]
+
+    def __str__(self) -> str:
+        return " & ".join(_wrap(a) for a in self.args) if self.args else "TRUE"
+
+
+@dataclass(frozen=True)
+class Or:
+    args: tuple[Formula, ...]
+
+    def __str__(self) -> str:
+        return " | ".join(_wrap(a) for a in self.args) if self.args else "FALSE"
+
+
+@dataclass(frozen=True)
+class Implies:
+    lhs: Formula
+    rhs: Formula
+
+    def __str__(self) -> str:
+        return f"{_wrap(self.lhs)} -> {_wrap(self.rhs)}"
+
+
+@dataclass(frozen=True)
+class Iff:
+    lhs: Formula
+    rhs: Formula
+
+    def __str__(self) -> str:
+        return f"{_wrap(self.lhs)} <-> {_wrap(self.rhs)}"
+
+
+Formula: TypeAlias = Const | Var | Next | Not | And | Or | Implies | Iff
+
+TRUE = Const(True)
+FALSE = Const(False)
+
+
+def _wrap(f: Formula) -> str:
+    if isinstance(f, Const | Var | Next | Not):
+        return str(f)
+    return f"({f})"
+
+
+def conj(parts: Iterable[Formula]) -> Formula:
+    """The conjunction of ``parts``, flattened, without ``TRUE``; ``TRUE`` when empty."""
+    flat: list[Formula] = []
+    for p in parts:
+        if isinstance(p, And):
+            flat.extend(p.args)
+        elif p != TRUE:
+            flat.append(p)
+    if FALSE in flat:
+        return FALSE
+    if not flat:
+        return TRUE
+    return flat[0] if len(flat) == 1 else And(tuple(flat))
+
+
+def disj(parts: Iterable[Formula]) -> Formula:
+    """The disjunction of ``parts``, flattened, without ``FALSE``; ``FALSE`` when empty."""
+    flat: list[Formula] = []
+    for p in parts:
+        if isinstance(p, Or):
+            flat.extend(p.args)
+        elif p != FALSE:
+            flat.append(p)
+    if TRUE in flat:
+        return TRUE
+    if not flat:
+        return FALSE
+    return flat[0] if len(flat) == 1 else Or(tuple(flat))
+
+
+def _walk(f: Formula, primed: bool) -> Iterator[tuple[str, bool]]:
+    match f:
+        case Const():
+            return
+        case Var(name):
+            yield name, primed
+        case Next(arg):
+            yield from _walk(arg, True)
+        case Not(arg):
+            yield from _walk(arg, primed)
+        case And(args) | Or(args):
+            for a in args:
+                yield from _walk(a, primed)
+        case Implies(lhs, rhs) | Iff(lhs, rhs):
+            yield from _walk(lhs, primed)
+            yield from _walk(rhs, primed)
+
+
+def variables(f: Formula) -> set[tuple[str, bool]]:
+    """The variables of ``f`` as ``(name, primed)`` pairs; ``primed`` means under ``next``."""
+    return set(_walk(f, False))
+
+
+def evaluate(f: Formula, current: dict[str, bool], nxt: dict[str, bool] | None = None) -> bool:
+    """The truth value of ``f`` in ``current`` (and ``nxt`` for the variables under ``next``).
+
+    Raises:
+        KeyError: if a variable of ``f`` has no value.
+    """
+    match f:
+        case Const(value):
+            return value
+        case Var(name):
+            return current[name]
+        case Next(arg):
+            if nxt is None:
+                raise KeyError(f"next({arg}) needs a next state")
+            return evaluate(arg, nxt, None)
+        case Not(arg):
+            return not evaluate(arg, current, nxt)
+        case And(args):
+            return all(evaluate(a, current, nxt) for a in args)
+        case Or(args):
+            return any(evaluate(a, current, nxt) for a in args)
+        case Implies(lhs, rhs):
+            return (not evaluate(lhs, current, nxt)) or evaluate(rhs, current, nxt)
+        case Iff(lhs, rhs):
+            return evaluate(lhs, current, nxt) == evaluate(rhs, current, nxt)

@@ -1,0 +1,35 @@
+"""Maps: regions, locative regions, decomposition into convex pieces, adjacency, pictures.
+
+::
+
+    from fprimepy.maps import load_map, decompose
+
+    world = load_map("specs/rescap/map.yaml")      # or an LTLMoP .regions, or .geojson
+    pieces = decompose(world)                      # p1..pN, mapping, adjacency
+    pieces.mapping["left"]                         # ('p1', 'p2')
+    pieces.path("p1", "p11")                       # shortest chain of adjacent pieces
+"""
+
+from fprimepy.maps.loading import MAP_SUFFIXES, load_map
+from fprimepy.maps.locatives import DEFAULT_NEAR_DISTANCE, between, near, within
+from fprimepy.maps.overlay import as_pieces, decompose
+from fprimepy.maps.render import render_map
+from fprimepy.maps.types import OTHERS, Decomposition, Piece, Region, RegionMap, Transition
+
+__all__ = (
+    "DEFAULT_NEAR_DISTANCE",
+    "MAP_SUFFIXES",
+    "OTHERS",
+    "Decomposition",
+    "Piece",
+    "Region",
+    "RegionMap",
+    "Transition",
+    "as_pieces",
+    "between",
+    "decompose",
+    "load_map",
+    "near",
+    "render_map",
+    "within",
+)

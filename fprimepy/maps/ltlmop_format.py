@@ -1,0 +1,190 @@
+"""LTLMoP ``.regions`` files, in both the JSON form and the legacy tab-separated form.
+
+The file is a sequence of ``Key: # comment`` headers, each followed by its data lines
+(LTLMoP's ``fileMethods.readFromFile``). ``Regions`` holds either a JSON list of region objects
+(``name``, ``color``, ``type`` rect|poly, ``position``, ``size``, ``points``, ``holeList``) or one
+tab-separated line per region (``Name Type PosX PosY Width Height R G B x1 y1 x2 y2 ...``). Points
+are pixels relative to ``position``, y growing downward; here they become absolute with y up.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fprimepy.errors import InputError, Location
+from fprimepy.maps.polygons import make_polygon
+from fprimepy.maps.types import Color, Region, RegionMap, Transition, unknown_name
+
+__all__ = ("parse_regions", "read_regions")
+
+XY = tuple[float, float]
+_HEADER = re.compile(r"^(\w+):\s*(?:#.*)?$")
+
+
+@dataclass(frozen=True)
+class _Line:
+    number: int
+    text: str
+
+
+@dataclass(frozen=True)
+class _Raw:
+    """One region as written in the file, before it becomes a polygon."""
+
+    name: str
+    shell: list[XY]
+    holes: list[list[XY]]
+    color: Color
+    obstacle: bool
+    line: _Line
+
+
+def _sections(text: str) -> dict[str, list[_Line]]:
+    sections: dict[str, list[_Line]] = {}
+    current: list[_Line] | None = None
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        header = _HEADER.match(line)
+        if header:
+            current = sections.setdefault(header.group(1), [])
+        elif current is not None:
+            current.append(_Line(number, raw.rstrip("\n")))
+    return sections
+
+
+def _absolute(position: XY, points: list[Any]) -> list[XY]:
+    px, py = position
+    return [(float(x) + px, -(float(y) + py)) for x, y in points]
+
+
+def _rect(position: XY, size: XY) -> list[XY]:
+    w, h = size
+    return _absolute(position, [(0, 0), (w, 0), (w, h), (0, h)])
+
+
+def _json_regions(lines: list[_Line], file: str) -> list[_Raw]:
+    text = "\n".join(line.text for line in lines)
+    data = json.loads(text)
+    if not isinstance(data, list):
+        raise InputError("Regions must be a JSON list", Location(file, lines[0].number))
+    result = []
+    for item in data:
+        try:
+            name = str(item["name"])
+            line = next(
+                (ln for ln in lines if '"name"' in ln.text and f'"{name}"' in ln.text), lines[0]
+            )
+            position = (float(item["position"][0]), float(item["position"][1]))
+            if str(item.get("type", "poly")).lower() == "rect":
+                size = (float(item["size"][0]), float(item["size"][1]))
+                shell, holes = _rect(position, size), []
+            else:
+                shell = _absolute(position, item["points"])
+                holes = [_absolute(position, hole) for hole in item.get("holeList", [])]
+            red, green, blue = (int(c) for c in item.get("color", (160, 160, 160)))
+        except (KeyError, TypeError, ValueError, IndexError) as exc:
+            raise InputError(
+                f"bad region entry in Regions: {exc!r}", Location(file, lines[0].number)
+            ) from None
+        obstacle = bool(item.get("isObstacle", False))
+        result.append(_Raw(name, shell, holes, (red, green, blue), obstacle, line))
+    return result
+
+
+def _legacy_regions(lines: list[_Line], file: str) -> list[_Raw]:
+    result = []
+    for line in lines:
+        fields = line.text.strip().split("\t")
+        try:
+            name, kind = fields[0], fields[1].lower()
+            position = (float(fields[2]), float(fields[3]))
+            size = (float(fields[4]), float(fields[5]))
+            color = (int(fields[6]), int(fields[7]), int(fields[8]))
+            if kind == "rect":
+                shell = _rect(position, size)
+            else:
+                numbers = [float(v) for v in fields[9:]]
+                if len(numbers) % 2:
+                    raise ValueError("odd number of vertex coordinates")
+                shell = _absolute(position, list(zip(numbers[::2], numbers[1::2], strict=True)))
+        except (IndexError, ValueError) as exc:
+            raise InputError(
+                f"bad region line: {exc}", Location(file, line.number), source_line=line.text
+            ) from None
+        result.append(_Raw(name, shell, [], color, False, line))
+    return result
+
+
+def _transitions(lines: list[_Line], file: str) -> tuple[Transition, ...]:
+    result = []
+    for line in lines:
+        fields = line.text.strip().split("\t")
+        try:
+            numbers = [float(v) for v in fields[2:]]
+            if len(fields) < 2 or len(numbers) % 4:
+                raise ValueError("expected two names and 4 numbers per face")
+        except ValueError as exc:
+            raise InputError(
+                f"bad transition line: {exc}", Location(file, line.number), source_line=line.text
+            ) from None
+        faces = tuple(
+            ((numbers[i], -numbers[i + 1]), (numbers[i + 2], -numbers[i + 3]))
+            for i in range(0, len(numbers), 4)
+        )
+        result.append(Transition(fields[0], fields[1], faces))
+    return tuple(result)
+
+
+def parse_regions(text: str, file: str) -> RegionMap:
+    """The map in the text of an LTLMoP ``.regions`` file (``file`` names it in errors)."""
+    sections = _sections(text)
+    lines = sections.get("Regions", [])
+    if not lines:
+        raise InputError("no Regions section", Location(file))
+    try:
+        raws = _json_regions(lines, file)
+    except json.JSONDecodeError:
+        raws = _legacy_regions(lines, file)
+    names = [raw.name for raw in raws]
+    obstacles = set()
+    for line in sections.get("Obstacles", []):
+        name = line.text.strip()
+        if name not in names:
+            error = unknown_name("obstacle region", name, names, file)
+            raise InputError(error.message, Location(file, line.number), source_line=line.text)
+        obstacles.add(name)
+    regions: list[Region] = []
+    boundary: Region | None = None
+    for raw in raws:
+        polygon = make_polygon(
+            raw.name,
+            raw.shell,
+            raw.holes,
+            location=Location(file, raw.line.number),
+            source_line=raw.line.text,
+        )
+        region = Region(
+            raw.name, polygon, raw.obstacle or raw.name in obstacles, raw.color, raw.line.number
+        )
+        if raw.name.lower() == "boundary" and boundary is None:
+            boundary = region
+        else:
+            regions.append(region)
+    return RegionMap(
+        regions=tuple(regions),
+        boundary=boundary,
+        source=file,
+        units="px",
+        transitions=_transitions(sections.get("Transitions", []), file),
+    )
+
+
+def read_regions(path: Path) -> RegionMap:
+    """The map in the LTLMoP ``.regions`` file at ``path``."""
+    return parse_regions(path.read_text(encoding="utf-8", errors="replace"), str(path))

@@ -1,0 +1,250 @@
+"""fprimepy's own map files: YAML (with line numbers in errors) and GeoJSON.
+
+YAML, metric coordinates with y up::
+
+    units: m                      # optional, default m
+    description: free text        # optional
+    boundary: [[0, 0], [600, 0], [600, 450], [0, 450]]
+    regions:
+      - name: left
+        points: [[0, 150], [300, 150], [300, 300], [0, 300]]
+        holes: []                 # optional, a list of point lists
+        color: "#4c72b0"          # optional, "#rrggbb" or [r, g, b]
+        obstacle: false           # optional
+
+``boundary`` may also be a mapping with ``points`` and ``color``. GeoJSON: a FeatureCollection of
+Polygon features whose ``name`` property names them; the feature called ``boundary`` is the
+boundary, ``obstacle`` and ``color`` are optional properties.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from fprimepy.errors import InputError, Location
+from fprimepy.maps.polygons import make_polygon
+from fprimepy.maps.types import Color, Region, RegionMap
+
+__all__ = ("parse_geojson", "parse_yaml", "read_geojson", "read_yaml")
+
+XY = tuple[float, float]
+_TOP_KEYS = ("boundary", "description", "name", "regions", "units")
+_REGION_KEYS = ("color", "holes", "name", "obstacle", "points")
+_DEFAULT_COLORS: tuple[Color, ...] = (
+    (76, 114, 176),
+    (221, 132, 82),
+    (85, 168, 104),
+    (196, 78, 82),
+    (129, 114, 179),
+    (147, 120, 96),
+    (218, 139, 195),
+    (204, 185, 116),
+    (100, 181, 205),
+)
+
+
+class _Yaml:
+    """Walks a composed YAML node tree, so every error can name its line."""
+
+    def __init__(self, text: str, file: str) -> None:
+        self.file = file
+        self.lines = text.splitlines()
+        self.loader = yaml.SafeLoader(text)
+
+    def root(self) -> yaml.Node:
+        try:
+            node = self.loader.get_single_node()
+        except yaml.MarkedYAMLError as exc:
+            mark = exc.problem_mark
+            line = mark.line + 1 if mark is not None else None
+            raise InputError(f"not valid YAML: {exc.problem}", Location(self.file, line)) from None
+        if node is None:
+            raise InputError("empty map file", Location(self.file, 1))
+        return node
+
+    def error(self, message: str, node: yaml.Node) -> InputError:
+        line = node.start_mark.line
+        source = self.lines[line] if line < len(self.lines) else None
+        return InputError(
+            message,
+            Location(self.file, line + 1, node.start_mark.column + 1),
+            source_line=source,
+        )
+
+    def mapping(self, node: yaml.Node, what: str, keys: tuple[str, ...]) -> dict[str, yaml.Node]:
+        if not isinstance(node, yaml.MappingNode):
+            raise self.error(f"{what} must be a mapping", node)
+        result: dict[str, yaml.Node] = {}
+        for key, value in node.value:
+            name = str(self.loader.construct_object(key))
+            if name not in keys:
+                close = difflib.get_close_matches(name, keys, n=1)
+                hint = f" (did you mean '{close[0]}'?)" if close else ""
+                raise self.error(f"unknown key '{name}' in {what}{hint}", key)
+            result[name] = value
+        return result
+
+    def sequence(self, node: yaml.Node, what: str) -> list[yaml.Node]:
+        if not isinstance(node, yaml.SequenceNode):
+            raise self.error(f"{what} must be a list", node)
+        return list(node.value)
+
+    def scalar(self, node: yaml.Node, what: str) -> Any:
+        if not isinstance(node, yaml.ScalarNode):
+            raise self.error(f"{what} must be a single value", node)
+        return self.loader.construct_object(node)
+
+    def points(self, node: yaml.Node, what: str) -> list[XY]:
+        result = []
+        for item in self.sequence(node, what):
+            pair = self.sequence(item, f"a point of {what}")
+            values = [self.scalar(v, f"a coordinate of {what}") for v in pair]
+            if len(values) != 2 or not all(_is_number(v) for v in values):
+                raise self.error(f"a point of {what} must be [x, y] numbers", item)
+            result.append((float(values[0]), float(values[1])))
+        return result
+
+    def color(self, node: yaml.Node, what: str) -> Color:
+        if isinstance(node, yaml.ScalarNode):
+            return _parse_color(self.scalar(node, what), lambda m: self.error(m, node))
+        values = [self.scalar(v, what) for v in self.sequence(node, what)]
+        return _parse_color(values, lambda m: self.error(m, node))
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _parse_color(value: object, fail: Any) -> Color:
+    if isinstance(value, str) and len(value) == 7 and value.startswith("#"):
+        try:
+            return (int(value[1:3], 16), int(value[3:5], 16), int(value[5:7], 16))
+        except ValueError:
+            pass
+    if (
+        isinstance(value, list | tuple)
+        and len(value) == 3
+        and all(isinstance(c, int) and 0 <= c <= 255 for c in value)
+    ):
+        return (int(value[0]), int(value[1]), int(value[2]))
+    raise fail(f"a color must be '#rrggbb' or [r, g, b] with 0..255, not {value!r}")
+
+
+def _yaml_region(doc: _Yaml, node: yaml.Node, index: int, is_boundary: bool) -> Region:
+    what = "boundary" if is_boundary else f"region {index + 1}"
+    fields: dict[str, yaml.Node]
+    if is_boundary and isinstance(node, yaml.SequenceNode):
+        fields = {"points": node}
+    else:
+        fields = doc.mapping(node, what, ("color", "points") if is_boundary else _REGION_KEYS)
+    if is_boundary:
+        name = "boundary"
+    else:
+        if "name" not in fields:
+            raise doc.error(f"{what} has no name", node)
+        name = str(doc.scalar(fields["name"], "a region name"))
+        what = f"region '{name}'"
+    if "points" not in fields:
+        raise doc.error(f"{what} has no points", node)
+    points_node = fields["points"]
+    shell = doc.points(points_node, what)
+    holes = []
+    if "holes" in fields:
+        holes = [doc.points(h, f"a hole of {what}") for h in doc.sequence(fields["holes"], "holes")]
+    line = points_node.start_mark.line
+    polygon = make_polygon(
+        name,
+        shell,
+        holes,
+        location=Location(doc.file, line + 1, points_node.start_mark.column + 1),
+        source_line=doc.lines[line] if line < len(doc.lines) else None,
+    )
+    obstacle = False
+    if "obstacle" in fields:
+        value = doc.scalar(fields["obstacle"], "obstacle")
+        if not isinstance(value, bool):
+            raise doc.error("obstacle must be true or false", fields["obstacle"])
+        obstacle = value
+    default = (200, 200, 200) if is_boundary else _DEFAULT_COLORS[index % len(_DEFAULT_COLORS)]
+    color = doc.color(fields["color"], "color") if "color" in fields else default
+    return Region(name, polygon, obstacle, color, node.start_mark.line + 1)
+
+
+def parse_yaml(text: str, file: str) -> RegionMap:
+    """The map in the text of a native YAML map file (``file`` names it in errors)."""
+    doc = _Yaml(text, file)
+    root = doc.root()
+    top = doc.mapping(root, "the map", _TOP_KEYS)
+    if "boundary" not in top:
+        raise InputError("map has no boundary region", Location(file, 1))
+    boundary = _yaml_region(doc, top["boundary"], 0, is_boundary=True)
+    regions: list[Region] = []
+    items = doc.sequence(top["regions"], "regions") if "regions" in top else []
+    for index, item in enumerate(items):
+        region = _yaml_region(doc, item, index, is_boundary=False)
+        if any(r.name == region.name for r in regions):
+            raise doc.error(f"duplicate region name '{region.name}'", item)
+        if region.name.lower() == "boundary":
+            raise doc.error("the boundary is the top-level 'boundary' key, not a region", item)
+        regions.append(region)
+    units = str(doc.scalar(top["units"], "units")) if "units" in top else "m"
+    return RegionMap(tuple(regions), boundary, source=file, units=units)
+
+
+def parse_geojson(text: str, file: str) -> RegionMap:
+    """The map in the text of a GeoJSON FeatureCollection of named Polygons."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(
+            f"not valid JSON: {exc.msg}", Location(file, exc.lineno, exc.colno)
+        ) from None
+    if not isinstance(data, dict) or data.get("type") != "FeatureCollection":
+        raise InputError("a GeoJSON map must be a FeatureCollection", Location(file, 1))
+    lines = text.splitlines()
+    boundary: Region | None = None
+    regions: list[Region] = []
+    for index, feature in enumerate(data.get("features", [])):
+        properties = feature.get("properties") or {}
+        geometry = feature.get("geometry") or {}
+        name = properties.get("name")
+        where = f"feature {index + 1}" if name is None else f"feature '{name}'"
+        number = next((i for i, t in enumerate(lines, 1) if f'"{name}"' in t), None)
+        location = Location(file, number)
+        if not isinstance(name, str) or not name:
+            raise InputError(f"{where} has no 'name' property", location)
+        if geometry.get("type") != "Polygon":
+            raise InputError(f"{where} must be a Polygon, not {geometry.get('type')}", location)
+        rings = geometry.get("coordinates") or []
+        try:
+            shell, *holes = [[(float(x), float(y)) for x, y, *_ in ring] for ring in rings]
+        except (TypeError, ValueError):
+            raise InputError(f"{where} has malformed coordinates", location) from None
+        polygon = make_polygon(name, shell, holes, location=location)
+        color = _parse_color(
+            properties.get("color", list(_DEFAULT_COLORS[index % len(_DEFAULT_COLORS)])),
+            lambda m, loc=location: InputError(m, loc),
+        )
+        region = Region(name, polygon, bool(properties.get("obstacle", False)), color, number)
+        if name.lower() == "boundary":
+            boundary = region
+        elif any(r.name == name for r in regions):
+            raise InputError(f"duplicate region name '{name}'", location)
+        else:
+            regions.append(region)
+    if boundary is None:
+        raise InputError("map has no boundary region", Location(file))
+    return RegionMap(tuple(regions), boundary, source=file, units=str(data.get("units", "m")))
+
+
+def read_yaml(path: Path) -> RegionMap:
+    return parse_yaml(path.read_text(encoding="utf-8"), str(path))
+
+
+def read_geojson(path: Path) -> RegionMap:
+    return parse_geojson(path.read_text(encoding="utf-8"), str(path))

@@ -1,0 +1,241 @@
+"""Strategy extraction: a memoryful strategy with one goal counter (JTLV / slugs style).
+
+From the layers of the last fixpoint round (Bloem et al. 2012, Sec. 5), goal ``j``'s positional
+strategy is built as slugs does: scanning the layers ``(r, i)`` in order, every (state, env move)
+takes the moves of the *first* entry that covers it, so the robot always makes progress:
+
+* rho1: in layer ``r = 0`` the move reaches ``J^s_j`` inside the winning set; then the counter
+  switches to the next goal (skipping over goals the same move also satisfies);
+* rho2: in layer ``r > 0`` the move descends to ``Y[j][r-1]``, a lower basin layer;
+* rho3: otherwise the move stays in ``X[j][r][i]`` while the environment violates ``J^e_i``.
+
+:class:`SymbolicStrategy` holds these relations (``strategy[j]`` over ``x, y, x', y'``);
+:func:`enumerate_automaton` turns them into an explicit :class:`~fprimepy.logic.Automaton`
+breadth-first from the initial states, choosing ONE system move per state and environment move
+(preferring a state already in the automaton, so the automaton stays small).
+"""
+
+from __future__ import annotations
+
+import json
+from collections import deque
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+from fprimepy.logic import Automaton, AutState
+from fprimepy.synth.backend import Node
+from fprimepy.synth.fixpoint import Semantics, WinningRegion
+from fprimepy.synth.symbolic import SymbolicGame
+
+__all__ = ("SymbolicStrategy", "build_strategy", "enumerate_automaton")
+
+_CANDIDATES = 64
+import os
+PREFER = os.environ.get("PREFER", "progress")
+"""At most this many system moves are compared per (state, env move) when choosing one."""
+
+
+@dataclass
+class SymbolicStrategy:
+    """Goal ``j``'s move relation ``moves[j](x, y, x', y')`` and the winning set ``z``."""
+
+    game: SymbolicGame
+    z: Node
+    moves: list[Node]
+
+    def dump(self, path: str | Path) -> None:
+        """Write the relations (and ``z``) with dd's JSON dump, and a sidecar ``.vars.json``.
+
+        The sidecar names the environment and system variables, their primed copies and the roots
+        (``z``, ``goal_0`` ..), so another process can load the file with ``bdd.load``; roots
+        that are constant (TRUE/FALSE) are listed under ``constants`` instead of being dumped.
+        """
+        path = Path(path)
+        bdd = self.game.bdd
+        named = {"z": self.z} | {f"goal_{j}": m for j, m in enumerate(self.moves)}
+        # dd's JSON loader cannot read constant roots: those go to the sidecar
+        constants = {k: u == bdd.true for k, u in named.items() if u in (bdd.true, bdd.false)}
+        roots = {k: u for k, u in named.items() if k not in constants}
+        if roots:
+            bdd.dump(str(path), roots=roots, filetype="json")
+        else:
+            path.write_text(json.dumps({"level_of_var": {}, "roots": {}}) + "\n")
+        sidecar = {
+            "env_vars": list(self.game.env_vars),
+            "sys_vars": list(self.game.sys_vars),
+            "primed": self.game.primes,
+            "roots": list(named),
+            "constants": constants,
+            "goal_count": len(self.moves),
+        }
+        path.with_suffix(".vars.json").write_text(json.dumps(sidecar, indent=1) + "\n")
+
+
+def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:
+    """Goal-by-goal positional strategies from the stored layers (slugs's extraction order)."""
+    bdd = g.bdd
+    z_next = g.prime(region.z)
+    not_assumptions = [~a for a in g.env_goals]
+    admissible = g.sys_trans & g.env_trans
+    moves: list[Node] = []
+    for goal, layers in zip(g.sys_goals, region.layers, strict=True):
+        reach_goal = goal & z_next
+        covered = bdd.false
+        relation = bdd.false
+        below = bdd.false
+        for y, xs in zip(layers.y, layers.x, strict=True):
+            live = reach_goal | g.prime(below)
+            for x, not_a in zip(xs, not_assumptions, strict=True):
+                paths = admissible & x & (live | (not_a & g.prime(x)))
+                new_cases = bdd.exist(g.sys_primed, paths) & ~covered
+                relation = relation | (paths & new_cases)
+                covered = covered | new_cases
+            below = y
+        moves.append(relation)
+    return SymbolicStrategy(g, region.z, moves)
+
+
+def _assignments(bdd: object, u: Node, care: tuple[str, ...]) -> list[dict[str, bool]]:
+    """Every assignment of ``care`` satisfying ``u``, in a fixed order (binary counting)."""
+    found = list(bdd.pick_iter(u, care_vars=set(care)))  # type: ignore[attr-defined]
+    found.sort(key=lambda a: tuple(a[v] for v in care))
+    return found
+
+
+def _first(bdd: object, u: Node, care: tuple[str, ...], limit: int) -> Iterator[dict[str, bool]]:
+    for k, a in enumerate(bdd.pick_iter(u, care_vars=set(care))):  # type: ignore[attr-defined]
+        if k >= limit:
+            return
+        yield a
+
+
+def _initial_states(
+    g: SymbolicGame, z: Node, semantics: Semantics
+) -> list[tuple[dict[str, bool], dict[str, bool]]]:
+    bdd = g.bdd
+    start = g.env_init & g.sys_init & z
+    if semantics == "robotics":
+        states = _assignments(bdd, start, g.unprimed)
+        return [({v: a[v] for v in g.env_vars}, {v: a[v] for v in g.sys_vars}) for a in states]
+    result = []
+    for x in _assignments(bdd, bdd.exist(g.sys_vars, g.env_init), g.env_vars):
+        choices = bdd.let(x, start)
+        y = min(
+            _first(bdd, choices, g.sys_vars, _CANDIDATES),
+            key=lambda a: tuple(a[v] for v in g.sys_vars),
+        )
+        result.append((x, y))
+    return result
+
+
+def enumerate_automaton(
+    strategy: SymbolicStrategy,
+    semantics: Semantics = "standard",
+    *,
+    max_states: int | None = None,
+) -> Automaton:
+    """The explicit automaton of ``strategy``, breadth-first from the initial states.
+
+    A state is (valuation, goal counter); ids are given in breadth-first order, environment moves
+    in binary-counting order, so the result is deterministic for a given variable order.
+
+    Raises:
+        OverflowError: when the automaton would exceed ``max_states`` states.
+    """
+    g = strategy.game
+    bdd = g.bdd
+    n_goals = len(strategy.moves)
+    env, sys = g.env_vars, g.sys_vars
+    env_p, sys_p = g.env_primed, g.sys_primed
+    unprime = {g.primes[v]: v for v in g.primes}
+    ids: dict[tuple[tuple[bool, ...], int], int] = {}
+    values: list[tuple[dict[str, bool], dict[str, bool], int]] = []
+    successors: list[list[int]] = []
+    queue: deque[int] = deque()
+    # visited[c]: the valuations (over x', y') of the states with goal counter c, as a BDD
+    visited = [bdd.false for _ in range(n_goals)]
+
+    def state_id(x: dict[str, bool], y: dict[str, bool], rank: int) -> int:
+        key = (tuple(x[v] for v in env) + tuple(y[v] for v in sys), rank)
+        found = ids.get(key)
+        if found is not None:
+            return found
+        if max_states is not None and len(values) >= max_states:
+            raise OverflowError(f"the explicit strategy has more than {max_states} states")
+        ids[key] = len(values)
+        values.append((x, y, rank))
+        successors.append([])
+        queue.append(ids[key])
+        visited[rank] = visited[rank] | bdd.cube({g.primes[v]: b for v, b in (x | y).items()})
+        return ids[key]
+
+    def advance(rank: int, transition: dict[str, bool]) -> tuple[int, int]:
+        """The next goal counter and how many goals the transition satisfied.
+
+        rho1 with slugs's stutter avoidance: the counter skips every goal the transition
+        already satisfies (so no state waits on a goal it has just visited).
+        """
+        for done in range(n_goals):
+            if bdd.let(transition, g.sys_goals[rank]) != bdd.true:
+                return rank, done
+            rank = (rank + 1) % n_goals
+        return rank, n_goals
+
+    def choose(
+        here: dict[str, bool], rank: int, x_next: dict[str, bool], options: Node
+    ) -> tuple[dict[str, bool], int] | None:
+        """ONE system move: into a state already in the automaton when possible (a move that
+        reaches the goal first), else the move satisfying the most goals at once."""
+        reached = bdd.let(here | x_next, g.sys_goals[rank]) & options
+        moved: list[tuple[int, dict[str, bool], int]] = []
+        for y_next in _first(bdd, reached, sys_p, _CANDIDATES):
+            new_rank, progress = advance(rank, here | x_next | y_next)
+            ys = {unprime[k]: b for k, b in y_next.items()}
+            if (tuple(x_next[k] for k in env_p) + tuple(ys[v] for v in sys), new_rank) in ids:
+                return ys, new_rank
+            moved.append((progress, ys, new_rank))
+        staying = options & ~reached
+        known = staying & bdd.let(x_next, visited[rank])
+        if known != bdd.false:
+            return _one(known), rank
+        if moved and (PREFER == "progress" or staying == bdd.false):
+            progress, ys, new_rank = max(moved, key=lambda m: m[0])
+            return ys, new_rank
+        if staying != bdd.false:
+            return _one(staying), rank
+        return None
+
+    def _one(u: Node) -> dict[str, bool]:
+        y_next = next(iter(_first(bdd, u, sys_p, 1)))
+        return {unprime[k]: b for k, b in y_next.items()}
+
+    initial = [state_id(x, y, 0) for x, y in _initial_states(g, strategy.z, semantics)]
+    while queue:
+        sid = queue.popleft()
+        x, y, rank = values[sid]
+        here = x | y
+        relation = bdd.let(here, strategy.moves[rank])
+        for x_next in _assignments(bdd, bdd.exist(sys_p, relation), env_p):
+            picked = choose(here, rank, x_next, bdd.let(x_next, relation))
+            if picked is not None:
+                xs = {unprime[k]: b for k, b in x_next.items()}
+                successors[sid].append(state_id(xs, picked[0], picked[1]))
+    states = {
+        sid: AutState(
+            id=sid,
+            inputs=x,
+            outputs=y,
+            rank=rank,
+            successors=tuple(successors[sid]),
+        )
+        for sid, (x, y, rank) in enumerate(values)
+    }
+    return Automaton(
+        env_vars=env,
+        sys_vars=sys,
+        states=states,
+        initial=tuple(dict.fromkeys(initial)),
+        region_encoding=g.game.region_encoding,
+        meta={"semantics": semantics, "goals": str(n_goals), "backend": g.backend.name},
+    )

@@ -1,0 +1,265 @@
+"""A running deployment: instances connected, started in order, stopped cleanly.
+
+The deployment owns one :class:`asyncio.TaskGroup`: every active component's task, every timer and
+every task a component spawns runs in it, so nothing is orphaned and an exception in one propagates
+(structured concurrency, as trio's nurseries). ::
+
+    async with Deployment(load_topology("topologies/ref.yaml")).running() as dep:
+        response = await dep.command("cmdDisp.CMD_NO_OP")
+        await dep.clock.sleep(3.0)
+    # here every component has stopped, queues drained, shutdown hooks run
+"""
+
+from __future__ import annotations
+
+import asyncio
+from collections import deque
+from collections.abc import AsyncIterator, Callable, Coroutine
+from contextlib import asynccontextmanager
+from typing import Any
+
+from fprimepy.core.clock import Clock, RealClock, VirtualClock, settle
+from fprimepy.core.commands import CommandSpec
+from fprimepy.core.component import Component, FaultPolicy
+from fprimepy.core.fw import CmdResponse, EventRecord
+from fprimepy.errors import InputError, RuntimeFault
+from fprimepy.topology.build import Topology
+
+__all__ = ("CommandEntry", "Deployment", "StartError")
+
+
+class StartError(RuntimeFault):
+    """A component failed while starting; the message names it."""
+
+
+class CommandEntry:
+    """A command of a running deployment, by its absolute opcode and ``instance.MNEMONIC``."""
+
+    __slots__ = ("instance", "opcode", "spec")
+
+    def __init__(self, instance: str, opcode: int, spec: CommandSpec) -> None:
+        self.instance, self.opcode, self.spec = instance, opcode, spec
+
+    @property
+    def name(self) -> str:
+        return f"{self.instance}.{self.spec.mnemonic}"
+
+
+# Service instances shut down last, in this order, so they still take what the others flush.
+_SHUTDOWN_LAST = ("param", "command", "telemetry", "time", "event")
+
+
+class Deployment:
+    """The instances of a :class:`~fprimepy.topology.build.Topology`, connected, and their lifecycle."""
+
+    def __init__(
+        self,
+        topology: Topology,
+        *,
+        clock: Clock | None = None,
+        fault_policy: FaultPolicy | None = None,
+        overrides: dict[str, dict[str, Any]] | None = None,
+    ) -> None:
+        self.topology = topology
+        if clock is None:
+            clock = VirtualClock(autojump=True) if topology.spec.clock == "virtual" else RealClock()
+        self.clock: Clock = clock
+        self.fault_policy: FaultPolicy = fault_policy or topology.spec.fault_policy
+        self.instances: dict[str, Component] = topology.instantiate(overrides)
+        self.unlogged: deque[EventRecord] = deque(maxlen=1000)
+        self._event_callbacks: list[Callable[[EventRecord], None]] = []
+        self._tg: asyncio.TaskGroup | None = None
+        self._tasks: set[asyncio.Task[None]] = set()
+        self._active: dict[str, asyncio.Task[None]] = {}
+        self._stop = asyncio.Event()
+        self.commands: dict[str, CommandEntry] = {}
+        self._connect()
+        for component in self.instances.values():
+            component._attach(self)
+            for opcode, spec in component._commands.items():
+                entry = CommandEntry(component.name, opcode, spec)
+                self.commands[entry.name] = entry
+        for component in self.instances.values():
+            component.setup()
+
+    # -------------------------------------------------------------- building
+    def _connect(self) -> None:
+        for c in self.topology.connections:
+            target = self.instances[c.target].input_callable(c.target_port, c.target_index)
+            self.instances[c.source].connect_output(c.source_port, c.source_index, target)
+
+    def __getitem__(self, name: str) -> Component:
+        return self.instances[name]
+
+    def pattern_target(self, kind: str) -> Component | None:
+        """The instance a pattern (``"command"``, ``"event"`` ...) connects to, if any."""
+        name = getattr(self.topology.spec.patterns, kind, None)
+        return self.instances.get(name) if name else None
+
+    # -------------------------------------------------------------- Runner protocol
+    def spawn(self, coro: Coroutine[Any, Any, None], *, name: str) -> None:
+        if self._tg is None:
+            coro.close()
+            raise RuntimeError(f"deployment {self.topology.name} is not running; cannot start {name}")
+        task = self._tg.create_task(coro, name=name)
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+
+    def unlogged_event(self, record: EventRecord) -> None:
+        self.unlogged.append(record)
+        for callback in self._event_callbacks:
+            callback(record)
+
+    def on_event(self, callback: Callable[[EventRecord], None]) -> None:
+        """Call ``callback`` for every event: through the event logger when there is one."""
+        logger = self.pattern_target("event")
+        subscribe = getattr(logger, "subscribe", None)
+        if subscribe is not None:
+            subscribe(callback)
+        self._event_callbacks.append(callback)
+
+    # -------------------------------------------------------------- running
+    @asynccontextmanager
+    async def running(self) -> AsyncIterator[Deployment]:
+        """Start every component; on exit stop them all cleanly (timers, queues drained, shutdown)."""
+        async with asyncio.TaskGroup() as tg:
+            self._tg = tg
+            try:
+                if isinstance(self.clock, VirtualClock) and self.clock.autojump:
+                    self.spawn(self.clock.run_autojump(), name="clock.autojump")
+                await self._start_all()
+                yield self
+            finally:
+                await self._stop_all()
+                self._tg = None
+
+    async def run(self, duration: float | None = None) -> None:
+        """Run until :meth:`stop` is called or ``duration`` seconds of the deployment's clock pass."""
+        async with self.running():
+            if duration is None:
+                await self._stop.wait()
+            else:
+                sleeper = asyncio.ensure_future(self.clock.sleep(duration))
+                stopper = asyncio.ensure_future(self._stop.wait())
+                try:
+                    await asyncio.wait((sleeper, stopper), return_when=asyncio.FIRST_COMPLETED)
+                finally:
+                    for f in (sleeper, stopper):
+                        f.cancel()
+                    await asyncio.gather(sleeper, stopper, return_exceptions=True)
+
+    def stop(self) -> None:
+        """Ask :meth:`run` to return (safe from a signal handler)."""
+        self._stop.set()
+
+    async def _start_all(self) -> None:
+        for component in self.instances.values():
+            component.register_commands()
+        for component in self.instances.values():
+            component.load_parameters()
+        loop = asyncio.get_running_loop()
+        for component in self.instances.values():
+            started: asyncio.Future[None] = loop.create_future()
+            if component.kind == "active":
+                assert self._tg is not None
+                task = self._tg.create_task(self._guard_start(component, started), name=component.name)
+                self._active[component.name] = task
+                await asyncio.wait((started, task), return_when=asyncio.FIRST_COMPLETED)
+                if not started.done():
+                    started.cancel()
+                    exc = task.exception() if task.done() and not task.cancelled() else None
+                    raise StartError(f"{component.name} failed to start: {exc}") from exc
+            else:
+                try:
+                    await component._start(started)
+                except Exception as exc:
+                    raise StartError(f"{component.name} failed to start: {type(exc).__name__}: {exc}") from exc
+            for period, callback, name, priority in component._timers:
+                self.spawn(component._run_timer(period, callback, name, priority), name=f"{component.name}.{name}")
+
+    async def _guard_start(self, component: Component, started: asyncio.Future[None]) -> None:
+        try:
+            await component._start(started)
+        except Exception as exc:
+            if not started.done():
+                raise StartError(f"{component.name} failed to start: {type(exc).__name__}: {exc}") from exc
+            raise
+
+    async def _stop_all(self) -> None:
+        # 1. timers and spawned tasks stop; 2. queues drain; 3. active tasks end; 4. shutdown hooks.
+        for task in list(self._tasks):
+            task.cancel()
+        if self._tasks:
+            await asyncio.gather(*self._tasks, return_exceptions=True)
+        await self._drain()
+        for component in self.instances.values():
+            component._request_stop()
+        if self._active:
+            await asyncio.gather(*self._active.values(), return_exceptions=True)
+        self._active.clear()
+        for component in self._shutdown_order():
+            await self._drain_now()
+            component.shutdown()
+        await self._drain_now()
+
+    def _shutdown_order(self) -> list[Component]:
+        last = [self.pattern_target(kind) for kind in _SHUTDOWN_LAST]
+        services = [c for c in last if c is not None]
+        others = [c for c in reversed(self.instances.values()) if c not in services]
+        seen: list[Component] = []
+        for c in services:
+            if c not in seen:
+                seen.append(c)
+        return others + seen
+
+    async def _drain(self, rounds: int = 1000) -> None:
+        """Let active components empty their queues (the loop keeps running)."""
+        for _ in range(rounds):
+            await settle()
+            if not any(c._queue is not None and len(c._queue) for c in self.instances.values() if c.kind == "active"):
+                return
+
+    async def _drain_now(self) -> None:
+        """Run every message still queued anywhere, on this task (after the component tasks ended)."""
+        busy = True
+        while busy:
+            busy = False
+            for component in self.instances.values():
+                q = component._queue
+                while q is not None and len(q):
+                    busy = True
+                    func, args, name = q.pop()
+                    pending = component._call(func, args, name)
+                    if pending is not None:
+                        await pending
+
+    # -------------------------------------------------------------- commanding
+    def command_entry(self, name_or_opcode: str | int) -> CommandEntry:
+        """A command by ``instance.MNEMONIC`` or absolute opcode.
+
+        Raises:
+            InputError: for an unknown command, with the closest names.
+        """
+        if isinstance(name_or_opcode, int):
+            for entry in self.commands.values():
+                if entry.opcode == name_or_opcode:
+                    return entry
+            raise InputError(f"unknown opcode {name_or_opcode:#x}")
+        entry = self.commands.get(name_or_opcode)
+        if entry is None:
+            import difflib
+
+            close = difflib.get_close_matches(name_or_opcode, list(self.commands), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise InputError(f"unknown command {name_or_opcode!r}{hint}")
+        return entry
+
+    async def command(self, name_or_opcode: str | int, args: Any = None) -> CmdResponse:
+        """Send a command through the command dispatcher and wait for its response."""
+        dispatcher = self.pattern_target("command")
+        submit = getattr(dispatcher, "submit", None)
+        if submit is None:
+            raise RuntimeFault(f"deployment {self.topology.name} has no command dispatcher (patterns: command)")
+        opcode = name_or_opcode if isinstance(name_or_opcode, int) else self.command_entry(name_or_opcode).opcode
+        response: CmdResponse = await submit(opcode, args)
+        return response
