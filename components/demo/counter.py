@@ -4,7 +4,16 @@ from __future__ import annotations
 
 from typing import Any
 
-from fprimepy import U32, PassiveComponent, Severity, command, event, parameter, sync_input, telemetry
+from fprimepy import (
+    U32,
+    PassiveComponent,
+    Severity,
+    command,
+    event,
+    parameter,
+    sync_input,
+    telemetry,
+)
 from fprimepy.core.fw import Sched
 
 __all__ = ("Counter",)

@@ -4,10 +4,19 @@ from __future__ import annotations
 
 from typing import Any
 
-from fprimepy import F32, U32, QueuedComponent, Severity, async_input, command, event, sync_input, telemetry
-from fprimepy.core.fw import Sched
-
 from components.demo.signal_gen import Value
+from fprimepy import (
+    F32,
+    U32,
+    QueuedComponent,
+    Severity,
+    async_input,
+    command,
+    event,
+    sync_input,
+    telemetry,
+)
+from fprimepy.core.fw import Sched
 
 __all__ = ("Recorder",)
 

@@ -46,7 +46,9 @@ class CommandDispatcher(ActiveComponent):
         super().__init__(name, **kwargs)
         self.table: dict[int, int] = {}
         self._seq = itertools.count(1)
-        self._pending: dict[int, tuple[int, int, int | None, asyncio.Future[CmdResponse] | None]] = {}
+        self._pending: dict[
+            int, tuple[int, int, int | None, asyncio.Future[CmdResponse] | None]
+        ] = {}
         self._dispatched = 0
         self._errors = 0
 

@@ -35,7 +35,9 @@ class EventLogger(ActiveComponent):
 
     eventOut = output(Log)
 
-    def __init__(self, name: str, *, history: int = 10_000, log_dir: str | None = None, **kwargs: Any) -> None:
+    def __init__(
+        self, name: str, *, history: int = 10_000, log_dir: str | None = None, **kwargs: Any
+    ) -> None:
         super().__init__(name, **kwargs)
         self.history: deque[EventRecord] = deque(maxlen=history)
         self.log_dir = Path(log_dir) if log_dir else None

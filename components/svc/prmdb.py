@@ -16,7 +16,17 @@ import zlib
 from pathlib import Path
 from typing import Any
 
-from fprimepy import U32, ActiveComponent, ParamValid, Severity, String, async_input, command, event, guarded_input
+from fprimepy import (
+    U32,
+    ActiveComponent,
+    ParamValid,
+    Severity,
+    String,
+    async_input,
+    command,
+    event,
+    guarded_input,
+)
 from fprimepy.core.fw import PrmGet, PrmSet
 
 __all__ = ("PrmDb", "read_parameter_file", "write_parameter_file")
@@ -34,7 +44,8 @@ class ParameterFileError(ValueError):
 
 def encode_parameters(table: dict[int, bytes]) -> bytes:
     records = b"".join(
-        struct.pack(">BII", DELIMITER, 4 + len(value), pid) + value for pid, value in sorted(table.items())
+        struct.pack(">BII", DELIMITER, 4 + len(value), pid) + value
+        for pid, value in sorted(table.items())
     )
     return struct.pack(">I", zlib.crc32(records) ^ 0xFFFFFFFF) + records
 
@@ -94,7 +105,9 @@ def write_parameter_file(path: Path, table: dict[int, bytes]) -> None:
 class PrmDb(ActiveComponent):
     """Holds every parameter's serialized value; ``PRM_SAVE_FILE`` writes them to ``path``."""
 
-    def __init__(self, name: str, *, path: str | None = None, save_on_shutdown: bool = True, **kwargs: Any) -> None:
+    def __init__(
+        self, name: str, *, path: str | None = None, save_on_shutdown: bool = True, **kwargs: Any
+    ) -> None:
         super().__init__(name, **kwargs)
         self.path = Path(path) if path else None
         self.save_on_shutdown = save_on_shutdown
@@ -150,7 +163,9 @@ class PrmDb(ActiveComponent):
         if self.save_on_shutdown and self._dirty and self.path is not None:
             self._save()
 
-    @event(Severity.WARNING_HI, "Parameter file {} unreadable: {} at record {}; using defaults", id=0)
+    @event(
+        Severity.WARNING_HI, "Parameter file {} unreadable: {} at record {}; using defaults", id=0
+    )
     def PrmFileReadError(self, file: String[200], stage: String[80], record: U32) -> None: ...
 
     @event(Severity.ACTIVITY_HI, "Parameter file loaded: {} records", id=1)

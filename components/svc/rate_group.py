@@ -29,10 +29,14 @@ class RateGroupDriver(PassiveComponent):
 
     cycleOut = output(Sched, size=8)
 
-    def __init__(self, name: str, *, period: float = 0.1, dividers: Sequence[int] = (1,), **kwargs: Any) -> None:
+    def __init__(
+        self, name: str, *, period: float = 0.1, dividers: Sequence[int] = (1,), **kwargs: Any
+    ) -> None:
         super().__init__(name, **kwargs)
         if len(dividers) > 8 or any(d < 1 for d in dividers):
-            raise ValueError(f"{name}: dividers must be 1 to 8 positive integers, not {list(dividers)}")
+            raise ValueError(
+                f"{name}: dividers must be 1 to 8 positive integers, not {list(dividers)}"
+            )
         self.period = period
         self.dividers = tuple(dividers)
         self.ticks = 0
@@ -50,7 +54,9 @@ class RateGroup(ActiveComponent):
 
     RateGroupMemberOut = output(Sched, size=16)
 
-    RgCycleSlips = telemetry(U32, id=0, update="on_change", description="Cycles dropped because the group was late")
+    RgCycleSlips = telemetry(
+        U32, id=0, update="on_change", description="Cycles dropped because the group was late"
+    )
     RgCycles = telemetry(U32, id=1, description="Cycles run")
 
     def __init__(self, name: str, *, contexts: Sequence[int] = (), **kwargs: Any) -> None:

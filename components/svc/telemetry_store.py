@@ -22,7 +22,9 @@ class TelemetryStore(PassiveComponent):
 
     pktSend = output(Tlm)
 
-    def __init__(self, name: str, *, history: int = 1000, log_dir: str | None = None, **kwargs: Any) -> None:
+    def __init__(
+        self, name: str, *, history: int = 1000, log_dir: str | None = None, **kwargs: Any
+    ) -> None:
         super().__init__(name, **kwargs)
         self.latest: dict[str, TlmRecord] = {}
         self._history: dict[str, deque[TlmRecord]] = {}
@@ -51,7 +53,9 @@ class TelemetryStore(PassiveComponent):
         self._changed[name] = record
         if self._file is not None:
             value = getattr(record.value, "name", record.value)
-            self._file.write(json.dumps({"time": float(record.time), "channel": name, "value": value}) + "\n")
+            self._file.write(
+                json.dumps({"time": float(record.time), "channel": name, "value": value}) + "\n"
+            )
         for callback in self._subscribers:
             callback(record)
 

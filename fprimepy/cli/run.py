@@ -15,10 +15,19 @@ __all__ = ("register",)
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser("run", help="run a deployment")
     p.add_argument("topology", help="topology YAML file")
-    p.add_argument("--duration", type=float, default=None, metavar="SECONDS", help="stop after this long")
-    p.add_argument("--log-dir", default=None, metavar="DIR", help="write events and telemetry (JSON lines) here")
     p.add_argument(
-        "--virtual-time", action="store_true", help="run on a virtual clock, as fast as possible (simulations)"
+        "--duration", type=float, default=None, metavar="SECONDS", help="stop after this long"
+    )
+    p.add_argument(
+        "--log-dir",
+        default=None,
+        metavar="DIR",
+        help="write events and telemetry (JSON lines) here",
+    )
+    p.add_argument(
+        "--virtual-time",
+        action="store_true",
+        help="run on a virtual clock, as fast as possible (simulations)",
     )
     p.add_argument("--quiet", action="store_true", help="do not print events")
     p.set_defaults(func=_run)
@@ -51,7 +60,9 @@ def _run(args: argparse.Namespace) -> int:
 
     async def main() -> None:
         clock = VirtualClock(autojump=True) if args.virtual_time else None
-        deployment = Deployment(topology, clock=clock, overrides=log_dir_overrides(topology, args.log_dir))
+        deployment = Deployment(
+            topology, clock=clock, overrides=log_dir_overrides(topology, args.log_dir)
+        )
         if not args.quiet:
 
             def show(record: EventRecord) -> None:

@@ -66,7 +66,7 @@ def _load_game(path: Path) -> GR1Game:
         return read_game_json(path)
     from fprimepy.spec import compile_path
 
-    return compile_path(path).game
+    return compile_path(str(path)).game
 
 
 def _handle(args: argparse.Namespace) -> int:

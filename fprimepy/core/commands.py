@@ -79,25 +79,34 @@ class CommandSpec:
                 except ValueError as exc:
                     raise ArgumentError("format", f"argument {name}: {exc}") from None
             if offset != len(data):
-                raise ArgumentError("format", f"{len(data) - offset} bytes left after the arguments")
+                raise ArgumentError(
+                    "format", f"{len(data) - offset} bytes left after the arguments"
+                )
         elif args is None:
             values = {}
         elif isinstance(args, Mapping):
             unknown = [k for k in args if k not in names]
             if unknown:
-                raise ArgumentError("format", f"unknown argument {unknown[0]!r}; expected {_sig(names)}")
+                raise ArgumentError(
+                    "format", f"unknown argument {unknown[0]!r}; expected {_sig(names)}"
+                )
             values = dict(args)
         elif isinstance(args, Sequence) and not isinstance(args, str):
             if len(args) != len(names):
                 raise ArgumentError(
-                    "format", f"{self.mnemonic} takes {len(names)} argument(s) {_sig(names)}, got {len(args)}"
+                    "format",
+                    f"{self.mnemonic} takes {len(names)} argument(s) {_sig(names)}, got {len(args)}",
                 )
             values = dict(zip(names, args, strict=True))
         else:
-            raise ArgumentError("format", f"arguments must be a list, a mapping or bytes, not {args!r}")
+            raise ArgumentError(
+                "format", f"arguments must be a list, a mapping or bytes, not {args!r}"
+            )
         missing = [n for n in names if n not in values]
         if missing:
-            raise ArgumentError("format", f"missing argument {missing[0]!r}; expected {_sig(names)}")
+            raise ArgumentError(
+                "format", f"missing argument {missing[0]!r}; expected {_sig(names)}"
+            )
         for name, annotation in self.arguments:
             values[name] = _enum_from_name(annotation, values[name])
         try:

@@ -28,7 +28,7 @@ from fprimepy.core.clock import Clock, RealClock
 from fprimepy.core.commands import ArgumentError, CommandSpec
 from fprimepy.core.errors import CommandError, GuardReentryError, QueueFullError
 from fprimepy.core.events import EventSpec
-from fprimepy.core.fw import CmdResponse, EventRecord, ParamValid, Severity, Time, TlmRecord
+from fprimepy.core.fw import CmdResponse, EventRecord, ParamValid, Time, TlmRecord
 from fprimepy.core.model import DROPPED_CHANNEL, FAULT_EVENT, ComponentModel, Kind, build_model
 from fprimepy.core.parameters import Parameter
 from fprimepy.core.ports import InputSpec, OutputPort, bind_output
@@ -40,14 +40,21 @@ __all__ = ("ActiveComponent", "Component", "PassiveComponent", "QueuedComponent"
 
 FaultPolicy = Literal["event", "fatal"]
 
-_current: contextvars.ContextVar[Component | None] = contextvars.ContextVar("fprimepy_component", default=None)
+_current: contextvars.ContextVar[Component | None] = contextvars.ContextVar(
+    "fprimepy_component", default=None
+)
 
 
 class Runner(Protocol):
     """What runs components: a deployment, or the one-component test harness."""
 
-    clock: Clock
-    fault_policy: FaultPolicy
+    @property
+    def clock(self) -> Clock:
+        """The clock every component of this runner waits on."""
+
+    @property
+    def fault_policy(self) -> FaultPolicy:
+        """``"event"``: a raising handler emits HandlerFault; ``"fatal"``: the exception propagates."""
 
     def spawn(self, coro: Coroutine[Any, Any, None], *, name: str) -> None:
         """Run ``coro`` in the runner's task group."""
@@ -71,7 +78,9 @@ class Component:
             if name != FAULT_EVENT and callable(vars(cls).get(name)):
                 setattr(cls, name, _emitter(spec))
 
-    def __init__(self, name: str, *, base_id: int = 0, queue_size: int = 16, priority: int = 0) -> None:
+    def __init__(
+        self, name: str, *, base_id: int = 0, queue_size: int = 16, priority: int = 0
+    ) -> None:
         model = type(self).__fprimepy_model__
         self.name = name
         self.base_id = base_id
@@ -87,7 +96,9 @@ class Component:
         for out in model.outputs.values():
             self._targets[out.name] = [None] * out.size
             self.__dict__[out.name] = bind_output(out, name, self._targets[out.name])
-        self._commands: dict[int, CommandSpec] = {base_id + (c.opcode or 0): c for c in model.commands.values()}
+        self._commands: dict[int, CommandSpec] = {
+            base_id + (c.opcode or 0): c for c in model.commands.values()
+        }
         self._throttle: dict[str, list[float]] = {}
         self.channels: dict[str, Channel] = {}
         for ch in model.channels.values():
@@ -99,7 +110,9 @@ class Component:
             param = Parameter(p, base_id + (p.id or 0))
             self.params[p.name] = param
             self.__dict__[p.name] = param
-        self._queue: MessageQueue | None = MessageQueue(queue_size) if self.kind != "passive" else None
+        self._queue: MessageQueue | None = (
+            MessageQueue(queue_size) if self.kind != "passive" else None
+        )
         self._timers: list[tuple[float, Callable[[], Any], str, int]] = []
 
     def __repr__(self) -> str:
@@ -141,7 +154,9 @@ class Component:
             self._clock = RealClock()
         return self._clock
 
-    def start_timer(self, period: float, callback: Callable[[], Any], *, name: str = "", priority: int = 0) -> None:
+    def start_timer(
+        self, period: float, callback: Callable[[], Any], *, name: str = "", priority: int = 0
+    ) -> None:
         """Call ``callback`` every ``period`` seconds of the runtime's clock while running.
 
         On queued and active components each tick is queued as a message (at ``priority``), so the
@@ -150,7 +165,9 @@ class Component:
         """
         if period <= 0:
             raise ValueError(f"{self.name}: timer period must be positive, not {period}")
-        self._timers.append((period, callback, name or getattr(callback, "__name__", "timer"), priority))
+        self._timers.append(
+            (period, callback, name or getattr(callback, "__name__", "timer"), priority)
+        )
 
     def spawn(self, coro: Coroutine[Any, Any, None], *, name: str = "") -> None:
         """Run ``coro`` in the deployment's task group (structured: it is cancelled at stop)."""
@@ -179,8 +196,14 @@ class Component:
         """
         spec = self.model.inputs[port]
         if not 0 <= index < spec.size:
-            raise IndexError(f"{self.name}.{port} has {spec.size} port(s); index {index} is out of range")
-        handler = getattr(self, spec.handler.__name__) if spec.special == "" else partial(spec.handler, self)
+            raise IndexError(
+                f"{self.name}.{port} has {spec.size} port(s); index {index} is out of range"
+            )
+        handler = (
+            getattr(self, spec.handler.__name__)
+            if spec.special == ""
+            else partial(spec.handler, self)
+        )
         if spec.kind == "sync":
             return partial(handler, index)
         if spec.kind == "guarded":
@@ -191,7 +214,9 @@ class Component:
         """Connect output ``port[index]`` to ``target`` (``None`` disconnects it)."""
         targets = self._targets[port]
         if not 0 <= index < len(targets):
-            raise IndexError(f"{self.name}.{port} has {len(targets)} port(s); index {index} is out of range")
+            raise IndexError(
+                f"{self.name}.{port} has {len(targets)} port(s); index {index} is out of range"
+            )
         targets[index] = target
         self.__dict__[port] = bind_output(self.model.outputs[port], self.name, targets)
 
@@ -211,7 +236,9 @@ class Component:
     def _enqueue(self, spec: InputSpec, handler: Callable[..., Any], *args: Any) -> None:
         self._put(spec.name, spec.priority, spec.queue_full, handler, args)
 
-    def _put(self, port: str, priority: int, policy: str, func: Callable[..., Any], args: tuple[Any, ...]) -> None:
+    def _put(
+        self, port: str, priority: int, policy: str, func: Callable[..., Any], args: tuple[Any, ...]
+    ) -> None:
         q = self._queue
         assert q is not None
         if len(q._fifo) + len(q._heap) >= q.capacity:
@@ -239,9 +266,14 @@ class Component:
     def _fault(self, handler: str, exc: BaseException) -> None:
         if self.runner is not None and self.runner.fault_policy == "fatal":
             raise exc
-        self._log(self.model.events[FAULT_EVENT], (f"{self.name}.{handler}", f"{type(exc).__name__}: {exc}"))
+        self._log(
+            self.model.events[FAULT_EVENT],
+            (f"{self.name}.{handler}", f"{type(exc).__name__}: {exc}"),
+        )
 
-    def _call(self, func: Callable[..., Any], args: tuple[Any, ...], name: str) -> Awaitable[Any] | None:
+    def _call(
+        self, func: Callable[..., Any], args: tuple[Any, ...], name: str
+    ) -> Awaitable[Any] | None:
         try:
             result = func(*args)
         except Exception as exc:  # a fault in one handler becomes an event
@@ -317,7 +349,9 @@ class Component:
         if self._queue is not None:
             self._queue.wake()
 
-    async def _run_timer(self, period: float, callback: Callable[[], Any], name: str, priority: int) -> None:
+    async def _run_timer(
+        self, period: float, callback: Callable[[], Any], name: str, priority: int
+    ) -> None:
         clock = self.clock
         deadline = clock.now() + period
         while True:
@@ -341,17 +375,27 @@ class Component:
         try:
             kwargs = spec.decode(args)
         except ArgumentError as exc:
-            code = CmdResponse.FORMAT_ERROR if exc.kind == "format" else CmdResponse.VALIDATION_ERROR
+            code = (
+                CmdResponse.FORMAT_ERROR if exc.kind == "format" else CmdResponse.VALIDATION_ERROR
+            )
             self._respond(opcode, seq, code)
             return
         if spec.kind == "async":
-            self._put(spec.mnemonic, spec.priority, spec.queue_full, self._run_command, (spec, opcode, seq, kwargs))
+            self._put(
+                spec.mnemonic,
+                spec.priority,
+                spec.queue_full,
+                self._run_command,
+                (spec, opcode, seq, kwargs),
+            )
         elif spec.kind == "guarded":
             self._guarded(spec.mnemonic, self._run_command_now, spec, opcode, seq, kwargs)
         else:
             self._run_command_now(spec, opcode, seq, kwargs)
 
-    def _run_command_now(self, spec: CommandSpec, opcode: int, seq: int, kwargs: dict[str, Any]) -> None:
+    def _run_command_now(
+        self, spec: CommandSpec, opcode: int, seq: int, kwargs: dict[str, Any]
+    ) -> None:
         pending = self._run_command(spec, opcode, seq, kwargs)
         if pending is not None:
             self.spawn(pending, name=spec.mnemonic)
@@ -366,7 +410,7 @@ class Component:
                 return self._finish_command(result, spec, opcode, seq)
             self._respond(opcode, seq, self._response_of(result))
         except CommandError as exc:
-            self._respond(opcode, seq, CmdResponse(exc.response))  # type: ignore[call-overload]
+            self._respond(opcode, seq, CmdResponse(exc.response))
         except Exception as exc:
             self._respond(opcode, seq, CmdResponse.EXECUTION_ERROR)
             self._fault(spec.mnemonic, exc)
@@ -374,11 +418,13 @@ class Component:
             self.current_command = None
         return None
 
-    async def _finish_command(self, result: Awaitable[Any], spec: CommandSpec, opcode: int, seq: int) -> None:
+    async def _finish_command(
+        self, result: Awaitable[Any], spec: CommandSpec, opcode: int, seq: int
+    ) -> None:
         try:
             self._respond(opcode, seq, self._response_of(await result))
         except CommandError as exc:
-            self._respond(opcode, seq, CmdResponse(exc.response))  # type: ignore[call-overload]
+            self._respond(opcode, seq, CmdResponse(exc.response))
         except Exception as exc:
             self._respond(opcode, seq, CmdResponse.EXECUTION_ERROR)
             self._fault(spec.mnemonic, exc)
@@ -400,7 +446,9 @@ class Component:
     def _prm_save(self, name: str) -> None:
         out = self.__dict__.get("prmSetOut")
         if out is None or not out.is_connected():
-            raise CommandError(CmdResponse.EXECUTION_ERROR, f"{self.name}.prmSetOut is not connected")
+            raise CommandError(
+                CmdResponse.EXECUTION_ERROR, f"{self.name}.prmSetOut is not connected"
+            )
         param = self.params[name]
         out(param.id, serialize(param.spec.type, param.value))
 
@@ -417,7 +465,13 @@ class Component:
         if spec.throttle is not None and self._throttled(spec):
             return
         record = EventRecord(
-            self.base_id + (spec.id or 0), self.name, spec.name, spec.severity, self.time(), args, spec.text(args)
+            self.base_id + (spec.id or 0),
+            self.name,
+            spec.name,
+            spec.severity,
+            self.time(),
+            args,
+            spec.text(args),
         )
         out = self.__dict__["logOut"]
         if out.connected[0]:
@@ -452,7 +506,9 @@ def _emitter(spec: EventSpec) -> Callable[..., None]:
         if kwargs:
             args = args + tuple(kwargs[n] for n in names[len(args) :])
         if len(args) != len(names):
-            raise TypeError(f"event {self.name}.{spec.name} takes {len(names)} argument(s), got {len(args)}")
+            raise TypeError(
+                f"event {self.name}.{spec.name} takes {len(names)} argument(s), got {len(args)}"
+            )
         self._log(spec, args)
 
     emit.__name__ = spec.name

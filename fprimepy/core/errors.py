@@ -35,7 +35,9 @@ class QueueFullError(PortError, RuntimeFault):
 
     def __init__(self, instance: str, port: str, depth: int) -> None:
         self.instance, self.port, self.depth = instance, port, depth
-        super().__init__(f"queue of {instance} is full ({depth} messages): assert on {instance}.{port}")
+        super().__init__(
+            f"queue of {instance} is full ({depth} messages): assert on {instance}.{port}"
+        )
 
 
 class GuardReentryError(PortError, RuntimeFault):
@@ -55,7 +57,7 @@ class CommandError(FprimepyError):
     ``raise CommandError(CmdResponse.VALIDATION_ERROR, "gain must be positive")``.
     """
 
-    def __init__(self, response: object, reason: str = "") -> None:
+    def __init__(self, response: int, reason: str = "") -> None:
         self.response = response
         self.reason = reason
         super().__init__(reason or str(response))

@@ -71,7 +71,7 @@ class Time:
     @classmethod
     def from_float(cls, t: float, *, base: int = 2) -> Time:
         whole = int(t)
-        return cls(whole, int(round((t - whole) * 1_000_000)) % 1_000_000, base)
+        return cls(whole, round((t - whole) * 1_000_000) % 1_000_000, base)
 
     def __float__(self) -> float:
         return self.seconds + self.useconds / 1_000_000

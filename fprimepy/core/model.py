@@ -16,7 +16,17 @@ from typing import Any, Literal
 from fprimepy.core.commands import CommandSpec, handler_arguments
 from fprimepy.core.errors import DefinitionError
 from fprimepy.core.events import EventSpec, format_fields
-from fprimepy.core.fw import Cmd, CmdReg, CmdResponsePort, Log, PrmGet, PrmSet, Severity, TimeGet, Tlm
+from fprimepy.core.fw import (
+    Cmd,
+    CmdReg,
+    CmdResponsePort,
+    Log,
+    PrmGet,
+    PrmSet,
+    Severity,
+    TimeGet,
+    Tlm,
+)
 from fprimepy.core.parameters import ParamSpec
 from fprimepy.core.ports import InputSpec, OutputSpec
 from fprimepy.core.telemetry import TelemetrySpec
@@ -53,9 +63,12 @@ class ComponentModel:
 
     def special(self, kind: str) -> str | None:
         """The name of the port of a special kind (``"command recv"``, ``"event"``, ...), if any."""
-        for spec in (*self.inputs.values(), *self.outputs.values()):
-            if spec.special == kind:
-                return spec.name
+        for inp in self.inputs.values():
+            if inp.special == kind:
+                return inp.name
+        for out in self.outputs.values():
+            if out.special == kind:
+                return out.name
         return None
 
 
@@ -88,7 +101,7 @@ def _declarations(cls: type) -> list[tuple[str, Any]]:
 
 
 def build_model(cls: type, kind: Kind) -> ComponentModel:
-    name = cls.__qualname__
+    name = cls.__name__
     model = ComponentModel(kind)
     opcodes = _Numbering(name, "opcode")
     event_ids = _Numbering(name, "event id")
@@ -112,7 +125,9 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
             args = handler_arguments(value)
             for arg, annotation in args:
                 _check_type(name, f"argument {arg} of command {mnemonic}", annotation)
-            model.commands[mnemonic] = CommandSpec(mnemonic, value, opcode=opcode, arguments=args, **info)
+            model.commands[mnemonic] = CommandSpec(
+                mnemonic, value, opcode=opcode, arguments=args, **info
+            )
         elif callable(value) and hasattr(value, "__fprimepy_event__"):
             info = dict(value.__fprimepy_event__)
             args = handler_arguments(value)
@@ -135,11 +150,13 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
         id=fault_id,
         description="A handler of this component raised an exception; the component keeps running.",
     )
-    has_drop = any(i.kind == "async" and i.queue_full == "drop" for i in model.inputs.values()) or any(
-        c.kind == "async" and c.queue_full == "drop" for c in model.commands.values()
-    )
+    has_drop = any(
+        i.kind == "async" and i.queue_full == "drop" for i in model.inputs.values()
+    ) or any(c.kind == "async" and c.queue_full == "drop" for c in model.commands.values())
     if has_drop:
-        drop_id = channel_ids.take(max(channel_ids.used, default=-1) + 1, f"channel {DROPPED_CHANNEL}")
+        drop_id = channel_ids.take(
+            max(channel_ids.used, default=-1) + 1, f"channel {DROPPED_CHANNEL}"
+        )
         model.channels[DROPPED_CHANNEL] = TelemetrySpec(
             U32, drop_id, "on_change", None, "Messages dropped by a full queue", DROPPED_CHANNEL
         )
@@ -148,12 +165,16 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
     return model
 
 
-def _add_param(model: ComponentModel, p: ParamSpec, opcodes: _Numbering, param_ids: _Numbering) -> None:
+def _add_param(
+    model: ComponentModel, p: ParamSpec, opcodes: _Numbering, param_ids: _Numbering
+) -> None:
     _check_type("parameter", p.name, p.type)
     model.params[p.name] = replace(p, id=param_ids.take(p.id, f"parameter {p.name}"))
     set_name, save_name = f"{p.name}_PRM_SET", f"{p.name}_PRM_SAVE"
     set_op = opcodes.take(p.set_opcode, f"command {set_name}")
-    save_op = opcodes.take(p.save_opcode if p.save_opcode is not None else set_op + 1, f"command {save_name}")
+    save_op = opcodes.take(
+        p.save_opcode if p.save_opcode is not None else set_op + 1, f"command {save_name}"
+    )
     pname = p.name
 
     def prm_set(self: Any, val: Any) -> Any:
@@ -163,7 +184,12 @@ def _add_param(model: ComponentModel, p: ParamSpec, opcodes: _Numbering, param_i
         return self._prm_save(pname)
 
     model.commands[set_name] = CommandSpec(
-        set_name, prm_set, "sync", set_op, arguments=(("val", p.type),), implicit="set",
+        set_name,
+        prm_set,
+        "sync",
+        set_op,
+        arguments=(("val", p.type),),
+        implicit="set",
         description=f"Set parameter {pname}",
     )
     model.commands[save_name] = CommandSpec(
@@ -192,7 +218,9 @@ def _add_special_ports(model: ComponentModel) -> None:
     if model.commands:
         model.inputs["cmdIn"] = _special_input("cmdIn", Cmd, "command recv", Component._cmd_in)
         model.outputs["cmdRegOut"] = _special_output("cmdRegOut", CmdReg, "command reg")
-        model.outputs["cmdResponseOut"] = _special_output("cmdResponseOut", CmdResponsePort, "command resp")
+        model.outputs["cmdResponseOut"] = _special_output(
+            "cmdResponseOut", CmdResponsePort, "command resp"
+        )
     model.outputs["logOut"] = _special_output("logOut", Log, "event")
     model.outputs["timeGetOut"] = _special_output("timeGetOut", TimeGet, "time get")
     if model.channels:
@@ -203,13 +231,15 @@ def _add_special_ports(model: ComponentModel) -> None:
 
 
 def _check_kind_rules(cls: type, model: ComponentModel) -> None:
-    name = cls.__qualname__
+    name = cls.__name__
     for spec in model.inputs.values():
         returns = spec.port_type.__port_returns__
         is_coro = inspect.iscoroutinefunction(spec.handler)
         if spec.kind == "async":
             if model.kind == "passive":
-                raise DefinitionError(f"passive component {name} may not have async input port {spec.name!r}")
+                raise DefinitionError(
+                    f"passive component {name} may not have async input port {spec.name!r}"
+                )
             if returns is not None:
                 raise DefinitionError(
                     f"{name}: async input port {spec.name!r} has a port type with a return value "
@@ -221,18 +251,28 @@ def _check_kind_rules(cls: type, model: ComponentModel) -> None:
                     f"{spec.name}_overflow_hook(index, ...)"
                 )
             if is_coro and model.kind == "queued":
-                raise DefinitionError(f"queued component {name}: handler {spec.name!r} may not be async def")
+                raise DefinitionError(
+                    f"queued component {name}: handler {spec.name!r} may not be async def"
+                )
         elif is_coro:
-            raise DefinitionError(f"{name}: {spec.kind} input port {spec.name!r} may not have an async def handler")
+            raise DefinitionError(
+                f"{name}: {spec.kind} input port {spec.name!r} may not have an async def handler"
+            )
     for cmd in model.commands.values():
         is_coro = inspect.iscoroutinefunction(cmd.handler)
         if cmd.kind == "async" and model.kind == "passive":
-            raise DefinitionError(f"passive component {name} may not have async command {cmd.mnemonic!r}")
+            raise DefinitionError(
+                f"passive component {name} may not have async command {cmd.mnemonic!r}"
+            )
         if is_coro and (cmd.kind != "async" or model.kind == "queued"):
-            raise DefinitionError(f"{name}: only async commands of active components may be async def ({cmd.mnemonic!r})")
+            raise DefinitionError(
+                f"{name}: only async commands of active components may be async def ({cmd.mnemonic!r})"
+            )
     if model.kind in ("active", "queued"):
         has_async = any(i.kind == "async" for i in model.inputs.values()) or any(
             c.kind == "async" for c in model.commands.values()
         )
         if not has_async and not vars(cls).get("__fprimepy_abstract__", False):
-            raise DefinitionError(f"{model.kind} component {name} must have an async input port or async command")
+            raise DefinitionError(
+                f"{model.kind} component {name} must have an async input port or async command"
+            )

@@ -25,6 +25,7 @@ A component declares *input* ports with a decorator on the handler (``@sync_inpu
 from __future__ import annotations
 
 import functools
+import inspect
 import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -67,7 +68,7 @@ class Port:
     def arguments(cls) -> tuple[tuple[str, Any], ...]:
         """The port's ``(name, annotation)`` arguments in declaration order."""
         hints = typing.get_type_hints(cls, include_extras=True)
-        own = [n for n in cls.__dict__.get("__annotations__", {}) if n in hints]
+        own = [n for n in inspect.get_annotations(cls) if n in hints]
         return tuple((n, hints[n]) for n in own)
 
 
@@ -82,7 +83,9 @@ class InputSpec:
     size: int = 1
     priority: int = 0
     queue_full: QueueFullPolicy = "assert"
-    special: str = ""  # the F Prime special-port kind ("command recv", ...), or "" for a general port
+    special: str = (
+        ""  # the F Prime special-port kind ("command recv", ...), or "" for a general port
+    )
 
 
 @dataclass(frozen=True)
@@ -124,7 +127,9 @@ def _input(
     queue_full: QueueFullPolicy,
 ) -> Callable[[F], F]:
     if queue_full not in QUEUE_FULL_POLICIES:
-        raise ValueError(f"queue_full must be one of {', '.join(QUEUE_FULL_POLICIES)}, not {queue_full!r}")
+        raise ValueError(
+            f"queue_full must be one of {', '.join(QUEUE_FULL_POLICIES)}, not {queue_full!r}"
+        )
 
     def decorate(handler: F) -> F:
         spec = InputSpec(handler.__name__, port_type, kind, handler, size, priority, queue_full)
@@ -179,7 +184,7 @@ class OutputPort(functools.partial[Any]):
     """
 
     array: list[Callable[..., Any]]
-    spec: OutputSpec[Any]
+    spec: Any  # the OutputSpec (typed Any: an OutputSpec annotation would read as a descriptor)
     connected: list[bool]
 
     def __getitem__(self, index: int) -> Callable[..., Any]:
@@ -199,7 +204,8 @@ def bind_output(
 ) -> OutputPort:
     """The :class:`OutputPort` of ``spec`` whose index ``i`` calls ``targets[i]`` (``None``: unconnected)."""
     array: list[Callable[..., Any]] = [
-        t if t is not None else _Unconnected(instance_name, spec.name, i) for i, t in enumerate(targets)
+        t if t is not None else _Unconnected(instance_name, spec.name, i)
+        for i, t in enumerate(targets)
     ]
     bound = OutputPort(array[0])
     bound.array = array

@@ -109,4 +109,6 @@ class MessageQueue:
             await self._space.wait()
 
     def statistics(self) -> QueueStatistics:
-        return QueueStatistics(len(self), self.capacity, self.high_water, self.dropped, self.overflowed)
+        return QueueStatistics(
+            len(self), self.capacity, self.high_water, self.dropped, self.overflowed
+        )

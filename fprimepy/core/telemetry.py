@@ -62,7 +62,7 @@ class Channel:
         self.id = absolute_id
         self.last: Any = None
         self._first = True
-        self._write = component._emit_telemetry  # noqa: SLF001
+        self._write = component._emit_telemetry
 
     def write(self, value: Any) -> None:
         """Send ``value`` (with ``update="on_change"``: only if it differs from the last one sent)."""

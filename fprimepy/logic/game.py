@@ -73,7 +73,9 @@ class RegionEncoding:
     def region_of(self, valuation: Valuation) -> str | None:
         """The region a valuation of the bits names, or ``None`` if it names none."""
         if self.scheme == "onehot":
-            on = [r for r, b in zip(self.regions, self.bits, strict=True) if valuation.get(b, False)]
+            on = [
+                r for r, b in zip(self.regions, self.bits, strict=True) if valuation.get(b, False)
+            ]
             return on[0] if len(on) == 1 else None
         number = 0
         for b in self.bits:

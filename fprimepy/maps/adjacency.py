@@ -2,8 +2,9 @@
 
 LTLMoP (``regions.py::recalcAdjacency``) asks for identical faces and so has to split partially
 overlapping collinear edges first (``splitSubfaces``). Here the shared boundary is measured
-directly: the length of one piece's boundary that lies within ``tolerance`` of the other's. Two
-pieces that touch at a single point share (almost) no length and are not adjacent.
+directly: the length of one piece's boundary that lies within ``tolerance`` of the other's (so
+vertices that are off by rounding do not matter). Two pieces that touch at a single point share
+(almost) no length and are not adjacent.
 """
 
 from __future__ import annotations
@@ -50,9 +51,12 @@ def adjacency_graph(pieces: Sequence[Piece], scale: float) -> nx.Graph:
     for i, j in zip(left.tolist(), right.tolist(), strict=True):
         if i >= j:
             continue
-        face = shapely.intersection(boundaries[j], zones[i])
-        if face.length <= min_shared:
+        near = shapely.intersection(boundaries[j], zones[i])
+        if near.length <= min_shared:
             continue
+        # the exact shared boundary, unless rounding hides it (then the part within tolerance)
+        exact = shapely.intersection(boundaries[i], boundaries[j])
+        face = exact if exact.length > min_shared else near
         a, b = pieces[i], pieces[j]
         graph.add_edge(
             a.name,

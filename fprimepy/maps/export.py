@@ -29,14 +29,13 @@ def decomposition_to_dict(decomposition: Decomposition) -> dict[str, Any]:
     length of the boundary they share.
     """
     region_map = decomposition.region_map
-    order = list(region_map.names)
     pieces = []
     for piece in decomposition.pieces:
         ring = [[_round(x), _round(y)] for x, y in piece.polygon.exterior.coords[:-1]]
         pieces.append(
             {
                 "name": piece.name,
-                "regions": sorted(piece.regions, key=order.index),
+                "regions": region_map.ordered(piece.regions),
                 "point": [_round(piece.point[0]), _round(piece.point[1])],
                 "area": _round(piece.area),
                 "polygon": ring,

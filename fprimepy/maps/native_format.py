@@ -137,6 +137,10 @@ def _parse_color(value: object, fail: Any) -> Color:
 
 def _yaml_region(doc: _Yaml, node: yaml.Node, index: int, is_boundary: bool) -> Region:
     what = "boundary" if is_boundary else f"region {index + 1}"
+    if not is_boundary and isinstance(node, yaml.MappingNode):
+        for key, value in node.value:
+            if isinstance(key, yaml.ScalarNode) and key.value == "name":
+                what = f"region '{value.value}'" if isinstance(value, yaml.ScalarNode) else what
     fields: dict[str, yaml.Node]
     if is_boundary and isinstance(node, yaml.SequenceNode):
         fields = {"points": node}

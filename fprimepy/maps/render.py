@@ -83,18 +83,22 @@ def _draw_pieces(ax: Axes, decomposition: Decomposition, route: Sequence[str]) -
     region_map = decomposition.region_map
     kind = "decomposition" if decomposition.decomposed else "regions as pieces"
     _frame(ax, region_map, f"{kind}: {len(decomposition.pieces)} pieces")
-    colors = {r.name: r.color for r in region_map.regions}
-    order = list(region_map.names)
+    colors = {r.name: _rgb(r.color) for r in region_map.regions}
     for piece in decomposition.pieces:
-        names = sorted(piece.regions, key=order.index)
-        face = (*_rgb(colors[names[0]]), 0.25) if names else (*_FREE_SPACE, 1.0)
+        names = region_map.ordered(piece.regions)
+        if names:
+            # a piece in several regions gets the mean of their colours
+            mean = tuple(sum(colors[n][k] for n in names) / len(names) for k in range(3))
+            face: tuple[float, ...] = (*mean, 0.3)
+        else:
+            face = (*_FREE_SPACE, 1.0)
         ax.add_patch(_patch(piece.polygon, facecolor=face, edgecolor="black", lw=0.8))
     for obstacle in region_map.obstacles:
         ax.add_patch(
             _patch(obstacle.polygon, facecolor="none", edgecolor="0.4", hatch="///", lw=0.5)
         )
     for piece in decomposition.pieces:
-        names = sorted(piece.regions, key=order.index)
+        names = region_map.ordered(piece.regions)
         label = piece.name + ("\n" + ",\n".join(names) if names else "")
         ax.annotate(
             label,

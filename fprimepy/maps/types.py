@@ -8,7 +8,7 @@ units with the y axis flipped (``y = -y_pixel``), so distances such as LTLMoP's 
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -109,6 +109,11 @@ class RegionMap:
                 return region
         raise unknown_name("region", name, list(self.names), self.source)
 
+    def ordered(self, names: frozenset[str] | set[str]) -> list[str]:
+        """``names`` in the order of the map's regions (unknown names last, sorted)."""
+        order = {name: i for i, name in enumerate(self.names)}
+        return sorted(names, key=lambda n: (order.get(n, len(order)), n))
+
     def with_regions(self, *regions: Region) -> RegionMap:
         """A copy with ``regions`` added; a region with an existing name replaces that one."""
         new = {r.name: r for r in regions}
@@ -165,8 +170,8 @@ class Decomposition:
     """
 
     pieces: tuple[Piece, ...]
-    mapping: Mapping[str, tuple[str, ...]]
-    adjacency: Any  # networkx.Graph over piece names
+    mapping: dict[str, tuple[str, ...]]
+    adjacency: nx.Graph
     region_map: RegionMap
     decomposed: bool = True
 
@@ -244,7 +249,7 @@ class Decomposition:
         for piece in self.pieces:
             table.add_row(
                 piece.name,
-                ", ".join(sorted(piece.regions)) or OTHERS,
+                ", ".join(self.region_map.ordered(piece.regions)) or OTHERS,
                 f"{piece.area:.1f}",
                 " ".join(self.neighbours(piece.name)),
             )

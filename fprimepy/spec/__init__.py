@@ -6,20 +6,47 @@
 ``.slugsin``, JTLV ``.smv``/``.ltl`` and JSON forms.
 """
 
-from fprimepy.spec.compile import CompiledSpec, SentenceInfo, compile_path, compile_project
+from fprimepy.spec.compile import (
+    CompiledSpec,
+    SentenceInfo,
+    compile_path,
+    compile_project,
+    lower_project,
+)
+from fprimepy.spec.json_game import game_to_json
+from fprimepy.spec.jtlv import game_to_ltl, game_to_smv, write_jtlv
 from fprimepy.spec.parser import parse_sentence, parse_structured
-from fprimepy.spec.project import Action, Options, Project, load_project, project_to_yaml
+from fprimepy.spec.project import (
+    Action,
+    Options,
+    Project,
+    SourceText,
+    load_project,
+    project_to_yaml,
+)
+from fprimepy.spec.regions import Regions, make_encoding
+from fprimepy.spec.slugsin import game_to_slugsin, write_slugsin
 
 __all__ = (
     "Action",
     "CompiledSpec",
     "Options",
     "Project",
+    "Regions",
     "SentenceInfo",
+    "SourceText",
     "compile_path",
     "compile_project",
+    "game_to_json",
+    "game_to_ltl",
+    "game_to_slugsin",
+    "game_to_smv",
     "load_project",
+    "lower_project",
+    "make_encoding",
     "parse_sentence",
     "parse_structured",
     "project_to_yaml",
+    "write_jtlv",
+    "write_slugsin",
 )

@@ -195,7 +195,7 @@ Expr: TypeAlias = (
 
 @dataclass(frozen=True)
 class Safety:
-    """"Always φ", "Do φ", "Always do φ", "Sense φ", "Always sense φ"."""
+    """ "Always φ", "Do φ", "Always do φ", "Sense φ", "Always sense φ"."""
 
     body: Expr
     pos: Pos
@@ -203,7 +203,7 @@ class Safety:
 
 @dataclass(frozen=True)
 class Liveness:
-    """"Visit φ", "Go to φ", "Infinitely often (do|sense) φ", "Repeatedly φ"."""
+    """ "Visit φ", "Go to φ", "Infinitely often (do|sense) φ", "Repeatedly φ"."""
 
     body: Expr
     pos: Pos
@@ -211,14 +211,14 @@ class Liveness:
 
 @dataclass(frozen=True)
 class Stay:
-    """"Stay there"."""
+    """ "Stay there"."""
 
     pos: Pos
 
 
 @dataclass(frozen=True)
 class GoAndStay:
-    """"Go to φ and stay there"."""
+    """ "Go to φ and stay there"."""
 
     body: Expr
     pos: Pos
@@ -226,7 +226,7 @@ class GoAndStay:
 
 @dataclass(frozen=True)
 class AtLeastOnce:
-    """"Visit φ at least once"."""
+    """ "Visit φ at least once"."""
 
     body: Expr
     pos: Pos
@@ -239,7 +239,7 @@ Requirement: TypeAlias = Safety | Liveness | Stay | GoAndStay | AtLeastOnce
 
 @dataclass(frozen=True)
 class EnvInit:
-    """"Env starts with φ" (``true``/``false`` for every sensor)."""
+    """ "Env starts with φ" (``true``/``false`` for every sensor)."""
 
     body: Expr
     pos: Pos
@@ -247,7 +247,7 @@ class EnvInit:
 
 @dataclass(frozen=True)
 class SysInit:
-    """"Robot starts in R with φ" (either part may be absent)."""
+    """ "Robot starts in R with φ" (either part may be absent)."""
 
     region: Expr | None
     props: Expr | None
@@ -264,7 +264,7 @@ class Plain:
 
 @dataclass(frozen=True)
 class Conditional:
-    """"If C then R" (``if``), "R unless C" (``unless``), "R if and only if C" (``iff``)."""
+    """ "If C then R" (``if``), "R unless C" (``unless``), "R if and only if C" (``iff``)."""
 
     kind: Literal["if", "unless", "iff"]
     condition: Expr
@@ -274,7 +274,7 @@ class Conditional:
 
 @dataclass(frozen=True)
 class Memory:
-    """"P is set on φ and reset on ψ"."""
+    """ "P is set on φ and reset on ψ"."""
 
     target: Expr
     set_on: Expr
@@ -284,7 +284,7 @@ class Memory:
 
 @dataclass(frozen=True)
 class Toggle:
-    """"P is toggled on φ" / "P is toggled when φ"."""
+    """ "P is toggled on φ" / "P is toggled when φ"."""
 
     target: Expr
     condition: Expr
@@ -293,7 +293,7 @@ class Toggle:
 
 @dataclass(frozen=True)
 class AfterEachTime:
-    """"After each time C, visit R"."""
+    """ "After each time C, visit R"."""
 
     condition: Expr
     goal: Expr
@@ -302,7 +302,7 @@ class AfterEachTime:
 
 @dataclass(frozen=True)
 class GroupDef:
-    """"Group G is a, b, c": members are names or locative phrases."""
+    """ "Group G is a, b, c": members are names or locative phrases."""
 
     name: str
     members: tuple[Expr, ...]
@@ -311,7 +311,7 @@ class GroupDef:
 
 @dataclass(frozen=True)
 class Correspondence:
-    """"a1, a2 correspond to b1, b2"."""
+    """ "a1, a2 correspond to b1, b2"."""
 
     left: tuple[Name, ...]
     right: tuple[Name, ...]

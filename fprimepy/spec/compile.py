@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 
 from fprimepy.errors import InputError, Location
-from fprimepy.logic.formula import Formula, Next, Var, variables
+from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var, variables
 from fprimepy.logic.game import PARTS, Conjunct, GR1Game, Origin, Part
 from fprimepy.spec import ast
 from fprimepy.spec.formulas import push_next
@@ -29,7 +29,7 @@ from fprimepy.spec.parser import parse_sentence, sentence_lines
 from fprimepy.spec.project import Project, load_project
 from fprimepy.spec.regions import Regions, make_encoding
 
-__all__ = ("CompiledSpec", "SentenceInfo", "compile_path", "compile_project")
+__all__ = ("CompiledSpec", "SentenceInfo", "compile_path", "compile_project", "lower_project")
 
 
 @dataclass(frozen=True)
@@ -84,8 +84,7 @@ class CompiledSpec:
             user = sum(1 for c in game.part(p) if c.origin.kind == "sentence")
             parts.add_row(p, str(user), str(len(game.part(p)) - user))
         yield parts
-        for w in self.warnings:
-            yield w
+        yield from self.warnings
 
     def _region_names(self) -> list[str]:
         if self.decomposition is None:
@@ -164,8 +163,13 @@ def _structured(
         lowered = lowering.sentence(x.sentence, sources.get(line, ""))
         by_line.setdefault(line, []).extend((lw.part, lw.formula) for lw in lowered)
     infos = [
-        SentenceInfo(file, s.pos.line, sources.get(s.pos.line, "").strip(), type(s).__name__,
-                     tuple(by_line.get(s.pos.line, ())))
+        SentenceInfo(
+            file,
+            s.pos.line,
+            sources.get(s.pos.line, "").strip(),
+            type(s).__name__,
+            tuple(by_line.get(s.pos.line, ())),
+        )
         for s in parsed
     ]
     return infos, lowering
@@ -223,9 +227,15 @@ def _raw_ltl(project: Project, vocabulary: Vocabulary) -> list[SentenceInfo]:
         conjuncts = parse_ltl(
             body, file=file, line=number, column=column, resolve=resolve, source_line=text
         )
-        infos.append(SentenceInfo(file, number, stripped, "ltl", tuple(
-            (_KIND_TO_PART[(side, kind)], f) for kind, f in conjuncts
-        )))
+        infos.append(
+            SentenceInfo(
+                file,
+                number,
+                stripped,
+                "ltl",
+                tuple((_KIND_TO_PART[(side, kind)], f) for kind, f in conjuncts),
+            )
+        )
     return infos
 
 
@@ -237,13 +247,18 @@ def _gr1(project: Project, vocabulary: Vocabulary) -> list[SentenceInfo]:
     infos = []
     for key, items in project.gr1.items():
         part: Part = key  # type: ignore[assignment]
-        side, kind = key.split("_")
+        kind = key.split("_")[1]
         expected: TemporalKind = "init" if kind == "init" else kind  # type: ignore[assignment]
         for text, line, column in items:
             source = raw_lines[line - 1] if 0 < line <= len(raw_lines) else text
             conjuncts = parse_ltl(
-                text, file=file, line=line, column=column, resolve=resolve,
-                source_line=source, default=expected,
+                text,
+                file=file,
+                line=line,
+                column=column,
+                resolve=resolve,
+                source_line=source,
+                default=expected,
             )
             for k, _ in conjuncts:
                 if k != expected:
@@ -252,7 +267,9 @@ def _gr1(project: Project, vocabulary: Vocabulary) -> list[SentenceInfo]:
                         Location(file, line, column),
                         source_line=source,
                     )
-            infos.append(SentenceInfo(file, line, text, "gr1", tuple((part, f) for _, f in conjuncts)))
+            infos.append(
+                SentenceInfo(file, line, text, "gr1", tuple((part, f) for _, f in conjuncts))
+            )
     return infos
 
 
@@ -277,24 +294,17 @@ def _check_shape(part: Part, f: Formula, env_vars: set[str], info: SentenceInfo)
 
 
 def _nested_next(f: Formula) -> bool:
+    """Whether ``f`` has a ``next`` inside a ``next`` (not GR(1))."""
     match f:
         case Next(arg):
-            return any(p for _, p in variables(arg))
-        case Var() :
-            return False
-    return any(_nested_next(c) for c in _children(f))
-
-
-def _children(f: Formula) -> tuple[Formula, ...]:
-    args = getattr(f, "args", None)
-    if args is not None:
-        result: tuple[Formula, ...] = args
-        return result
-    if hasattr(f, "lhs"):
-        return (f.lhs, f.rhs)  # type: ignore[union-attr]
-    if hasattr(f, "arg"):
-        return (f.arg,)  # type: ignore[union-attr]
-    return ()
+            return any(primed for _, primed in variables(arg))
+        case Not(arg):
+            return _nested_next(arg)
+        case And(args) | Or(args):
+            return any(_nested_next(a) for a in args)
+        case Implies(lhs, rhs) | Iff(lhs, rhs):
+            return _nested_next(lhs) or _nested_next(rhs)
+    return False
 
 
 # ----------------------------------------------------------------------------- compile
@@ -313,16 +323,35 @@ def compile_project(project: Project) -> CompiledSpec:
             "supported; rewrite the sentences in structured English",
             Location(project.file),
         )
-    parsed: list[ast.Sentence] = []
-    if parser == "structured":
-        parsed = [
-            parse_sentence(sl.text, sl.line, project.source.file)
-            for sl in sentence_lines(project.source.lines)
-        ]
+    parsed = _parse(project) if parser == "structured" else []
     decomposition: Any | None = None
     regions: Regions | None = None
     if project.map_path is not None:
         decomposition, regions = _decompose(project, _locatives(walk(tuple(parsed))))
+    return lower_project(project, regions, decomposition, parsed)
+
+
+def _parse(project: Project) -> list[ast.Sentence]:
+    return [
+        parse_sentence(sl.text, sl.line, project.source.file)
+        for sl in sentence_lines(project.source.lines)
+    ]
+
+
+def lower_project(
+    project: Project,
+    regions: Regions | None,
+    decomposition: Any | None = None,
+    parsed: list[ast.Sentence] | None = None,
+) -> CompiledSpec:
+    """The game of ``project`` over the given pieces (``regions``), without reading its map.
+
+    :func:`compile_project` calls this after decomposing the map; it is also the way to compile
+    sentences over a hand-made set of pieces.
+    """
+    parser = project.options.parser
+    if parsed is None:
+        parsed = _parse(project) if parser == "structured" else []
     vocabulary = Vocabulary(
         sensors=project.sensors,
         actions=project.action_names,
@@ -347,8 +376,11 @@ def compile_project(project: Project) -> CompiledSpec:
         for part, formula in info.conjuncts:
             _check_shape(part, formula, env_vars, info)
             if _nested_next(formula):
-                raise InputError("'next' inside 'next' is not GR(1)", Location(info.file, info.line, 1),
-                                 source_line=info.text)
+                raise InputError(
+                    "'next' inside 'next' is not GR(1)",
+                    Location(info.file, info.line, 1),
+                    source_line=info.text,
+                )
             origin = Origin("sentence", info.file, info.line, info.text)
             parts[part].append(Conjunct(push_next(formula), origin))
     if regions is not None:
@@ -357,7 +389,9 @@ def compile_project(project: Project) -> CompiledSpec:
     if regions is not None:
         sys_vars = (*sys_vars, *regions.encoding.bits)
     used = {name for cs in parts.values() for c in cs for name, _ in variables(c.formula)}
-    unused = [n for n in (*project.sensors, *project.action_names, *project.customs) if n not in used]
+    unused = [
+        n for n in (*project.sensors, *project.action_names, *project.customs) if n not in used
+    ]
     if unused:
         warnings.append(
             f"{project.source.file or project.file or '<spec>'}: warning: these propositions "

@@ -58,7 +58,7 @@ def substitute(f: Formula, fn: Callable[[str, bool], Formula]) -> Formula:
 
 
 def push_next(f: Formula) -> Formula:
-    """The same formula with ``next`` applied to variables only (``next(a & b)`` -> ``next(a) & next(b)``)."""
+    """The formula with ``next`` on variables only: ``next(a & b)`` -> ``next(a) & next(b)``."""
     return substitute(f, lambda name, primed: Next(Var(name)) if primed else Var(name))
 
 

@@ -47,7 +47,7 @@ def _replace(node: Any, fn: Callable[[Any], Any | None]) -> Any:
     if replaced is not None:
         return replaced
     changes = {f.name: _replace(getattr(node, f.name), fn) for f in dataclasses.fields(node)}
-    return dataclasses.replace(node, **changes)
+    return dataclasses.replace(node, **changes)  # type: ignore[type-var]
 
 
 @dataclass
@@ -70,7 +70,9 @@ class GroupTable:
             self.correspond.setdefault(a.name, set()).add(b.name)
             self.correspond.setdefault(b.name, set()).add(a.name)
 
-    def members(self, group: str, pos: ast.Pos, file: str | None, source: str) -> tuple[ast.Expr, ...]:
+    def members(
+        self, group: str, pos: ast.Pos, file: str | None, source: str
+    ) -> tuple[ast.Expr, ...]:
         if group not in self.groups:
             close = difflib.get_close_matches(group, list(self.groups), n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
@@ -106,6 +108,10 @@ class Expansion:
 
     original: ast.Sentence
     sentence: ast.Sentence
+
+
+def _swap(old: ast.Expr, new: ast.Expr) -> Callable[[Any], Any | None]:
+    return lambda node: new if node == old else None
 
 
 def _requirement_of(sentence: ast.Sentence) -> Any:
@@ -155,9 +161,7 @@ def _expand_one(
         for q in (n for n in req_nodes if isinstance(n, ast.Quantified)):
             members = table.members(q.group, q.pos, file, source)
             if q.quantifier == "all":
-                copies = [
-                    _replace(sentence, lambda n, m=m, q=q: m if n == q else None) for m in members
-                ]
+                copies = [_replace(sentence, _swap(q, m)) for m in members]
                 return [s for c in copies for s in _expand_one(c, table, file, source)]
             if isinstance(requirement, ast.Safety):
                 raise InputError(

@@ -61,7 +61,9 @@ class _ToFormula(Transformer[Token, Any]):
 
     def _plain(self, item: Any, column: int = 1) -> Formula:
         if isinstance(item, _Eventually):
-            raise self.error("'<>' alone is not GR(1): write '[]<>' for a liveness conjunct", column)
+            raise self.error(
+                "'<>' alone is not GR(1): write '[]<>' for a liveness conjunct", column
+            )
         if isinstance(item, _Temporal | _Conjuncts):
             raise self.error(
                 "a temporal operator ([] or []<>) may only be applied to a whole conjunct (GR(1))",
@@ -149,9 +151,11 @@ def parse_ltl(
     except lark.exceptions.UnexpectedInput as exc:
         col = getattr(exc, "column", None)
         token = getattr(exc, "token", None)
-        if token is not None and token.type == "$END" or not isinstance(col, int) or col < 1:
+        if (token is not None and token.type == "$END") or not isinstance(col, int) or col < 1:
             raise error("the formula ends too early", len(text.rstrip()) + 1) from None
-        raise error(f"cannot parse the formula here ({text[col - 1 : col + 9]!r}...)", col) from None
+        raise error(
+            f"cannot parse the formula here ({text[col - 1 : col + 9]!r}...)", col
+        ) from None
 
     def located(name: str, col: int) -> Formula:
         try:

@@ -99,7 +99,9 @@ class SentenceLowering:
 
     # ------------------------------------------------------------------ errors
     def _error(self, message: str, pos: ast.Pos) -> InputError:
-        return InputError(message, Location(self.file, pos.line, pos.column), source_line=self._source)
+        return InputError(
+            message, Location(self.file, pos.line, pos.column), source_line=self._source
+        )
 
     def _warn(self, message: str, pos: ast.Pos) -> None:
         self.warnings.append(f"{Location(self.file, pos.line, pos.column)}: warning: {message}")
@@ -135,7 +137,9 @@ class SentenceLowering:
             return "group"
         return None
 
-    def _names(self, e: ast.Expr | ast.Requirement) -> list[tuple[ast.Name | ast.Near | ast.Between, Kind]]:
+    def _names(
+        self, e: ast.Expr | ast.Requirement
+    ) -> list[tuple[ast.Name | ast.Near | ast.Between, Kind]]:
         """The propositions of ``e`` in order, with whether each is a sensor or a robot one."""
         result: list[tuple[ast.Name | ast.Near | ast.Between, Kind]] = []
         for node in walk(e):
@@ -183,9 +187,16 @@ class SentenceLowering:
         return regions.region(key, prime("robot"))
 
     # ------------------------------------------------------------------ formulas
-    def expr(self, e: ast.Expr, prime: Prime, *, env_safety: bool = False, region: bool = False,
-             liveness: bool = False) -> Formula:
-        """``e`` as a formula; ``prime`` says which kinds of proposition are read in the next state."""
+    def expr(
+        self,
+        e: ast.Expr,
+        prime: Prime,
+        *,
+        env_safety: bool = False,
+        region: bool = False,
+        liveness: bool = False,
+    ) -> Formula:
+        """``e`` as a formula; ``prime`` says which kinds of proposition are read next-state."""
 
         def go(node: ast.Expr, prime: Prime) -> Formula:
             match node:
@@ -210,7 +221,9 @@ class SentenceLowering:
                     parts = [go(m, prime) for m in members]
                     return disj(parts) if quantifier == "any" else conj(parts)
                 case ast.Corresponding():
-                    raise self._error("'the corresponding' needs an 'each' or 'any' group", node.pos)
+                    raise self._error(
+                        "'the corresponding' needs an 'each' or 'any' group", node.pos
+                    )
                 case ast.Near() | ast.Between():
                     return self._locative(node, prime)
                 case ast.Tensed(tense, _kind, negated, body):
@@ -222,8 +235,9 @@ class SentenceLowering:
 
         return go(e, prime)
 
-    def _tense(self, tense: str, default: Prime, env_safety: bool, liveness: bool,
-               body: ast.Expr) -> Prime:
+    def _tense(
+        self, tense: str, default: Prime, env_safety: bool, liveness: bool, body: ast.Expr
+    ) -> Prime:
         if tense == "bare":
             return default
         if tense == "past" or liveness:
@@ -241,8 +255,9 @@ class SentenceLowering:
             return _MEMORY
         return _NEXT
 
-    def _edge(self, node: ast.Edge, kind: str, prop: ast.Expr, env_safety: bool,
-              liveness: bool) -> Formula:
+    def _edge(
+        self, node: ast.Edge, kind: str, prop: ast.Expr, env_safety: bool, liveness: bool
+    ) -> Formula:
         if liveness:
             raise self._error(
                 f"'{kind} of' cannot be used in a liveness requirement (it compares two states)",
@@ -309,9 +324,7 @@ class SentenceLowering:
         return "_".join(dict.fromkeys(clean)) or "true"
 
     # ------------------------------------------------------------------ requirements
-    def _requirement(
-        self, req: ast.Requirement, kind: str, cond: ast.Expr | None
-    ) -> list[Lowered]:
+    def _requirement(self, req: ast.Requirement, kind: str, cond: ast.Expr | None) -> list[Lowered]:
         """A requirement, alone (``cond`` None) or under a condition of the given kind."""
 
         def combine(c: Formula, r: Formula) -> Formula:
@@ -383,9 +396,16 @@ class SentenceLowering:
         match s:
             case ast.EnvInit(body):
                 if isinstance(body, ast.BoolConst):
-                    return [Lowered("env_init", conj(
-                        Var(x) if body.value else Not(Var(x)) for x in v.sensors
-                    ))] if v.sensors else []
+                    return (
+                        [
+                            Lowered(
+                                "env_init",
+                                conj(Var(x) if body.value else Not(Var(x)) for x in v.sensors),
+                            )
+                        ]
+                        if v.sensors
+                        else []
+                    )
                 self._only(body, "sensor", "an environment initial condition")
                 return [Lowered("env_init", self.expr(body, _NOW))]
             case ast.SysInit(region, props):
@@ -395,9 +415,12 @@ class SentenceLowering:
                     result.append(Lowered("sys_init", self.expr(region, _NOW, region=True)))
                 if props is not None:
                     if isinstance(props, ast.BoolConst):
-                        result.append(Lowered("sys_init", conj(
-                            Var(x) if props.value else Not(Var(x)) for x in v.robot
-                        )))
+                        result.append(
+                            Lowered(
+                                "sys_init",
+                                conj(Var(x) if props.value else Not(Var(x)) for x in v.robot),
+                            )
+                        )
                     else:
                         self._only(props, "robot", "'starts with'")
                         result.append(Lowered("sys_init", self.expr(props, _NOW)))
@@ -455,9 +478,13 @@ class SentenceLowering:
                 if k == "group":
                     continue
                 if kind == "sensor" and k != "sensor":
-                    raise self._error(f"{node.name!r} is not a sensor, so it cannot be in {where}", node.pos)
+                    raise self._error(
+                        f"{node.name!r} is not a sensor, so it cannot be in {where}", node.pos
+                    )
                 if kind == "region" and k != "region":
-                    raise self._error(f"{node.name!r} is not a region, so it cannot be in {where}", node.pos)
+                    raise self._error(
+                        f"{node.name!r} is not a region, so it cannot be in {where}", node.pos
+                    )
                 if kind == "robot" and k != "robot":
                     raise self._error(
                         f"{node.name!r} is not an action or a custom, so it cannot be in {where}",
@@ -495,4 +522,6 @@ def lower_sentences(
     expansions: Sequence[Expansion], lowering: SentenceLowering, sources: dict[int, str]
 ) -> list[tuple[Expansion, list[Lowered]]]:
     """Lower every expanded sentence, in order."""
-    return [(x, lowering.sentence(x.sentence, sources.get(x.sentence.pos.line, ""))) for x in expansions]
+    return [
+        (x, lowering.sentence(x.sentence, sources.get(x.sentence.pos.line, ""))) for x in expansions
+    ]

@@ -92,7 +92,9 @@ def read_spec_file(path: str | Path) -> LtlmopSpec:
     try:
         text = file.read_text(encoding="utf-8", errors="replace")
     except OSError as exc:
-        raise InputError(f"cannot read the specification: {exc.strerror}", Location(str(file))) from None
+        raise InputError(
+            f"cannot read the specification: {exc.strerror}", Location(str(file))
+        ) from None
     name = str(file)
     headers: dict[str, list[tuple[int, str]]] = {}
     current: str | None = None
@@ -124,7 +126,9 @@ def read_spec_file(path: str | Path) -> LtlmopSpec:
     options: dict[str, str] = {}
     for n, t in values("CompileOptions"):
         if ":" not in t:
-            raise InputError("a compile option is 'key: value'", Location(name, n, 1), source_line=t)
+            raise InputError(
+                "a compile option is 'key: value'", Location(name, n, 1), source_line=t
+            )
         key, value = t.split(":", 1)
         options[key.strip()] = value.strip()
     mapping: dict[str, tuple[str, ...]] = {}
@@ -137,8 +141,16 @@ def read_spec_file(path: str | Path) -> LtlmopSpec:
     spec_lines = list(values("Spec"))
     while spec_lines and not spec_lines[-1][1].strip():
         spec_lines.pop()
-    known = {"Sensors", "Actions", "Customs", "CompileOptions", "RegionMapping", "RegionFile",
-             "CurrentConfigName", "Spec"}
+    known = {
+        "Sensors",
+        "Actions",
+        "Customs",
+        "CompileOptions",
+        "RegionMapping",
+        "RegionFile",
+        "CurrentConfigName",
+        "Spec",
+    }
     extra = {k: tuple(t for _, t in v) for k, v in headers.items() if k not in known}
     return LtlmopSpec(
         path=file,

@@ -213,7 +213,7 @@ class _ToAst(Transformer[Token, Any]):
 
     @v_args(meta=True)
     def sys_init(self, meta: Any, children: list[Any]) -> ast.SysInit:
-        parts = dict(c for c in children if isinstance(c, tuple))
+        parts: dict[str, ast.Expr] = dict(c for c in children if isinstance(c, tuple))
         return ast.SysInit(parts.get("region"), parts.get("props"), self._pos(meta))
 
     @v_args(meta=True)
@@ -298,7 +298,7 @@ def parse_sentence(text: str, line: int = 1, file: str | None = None) -> ast.Sen
         tree = _parser().parse(text)
     except lark.exceptions.UnexpectedCharacters as exc:
         raise InputError(
-            f"unexpected character {text[exc.pos_in_stream]!r}{_expected(exc)}",
+            f"unexpected character {text[(exc.column or 1) - 1]!r}{_expected(exc)}",
             Location(file, line, exc.column),
             source_line=text,
         ) from None

@@ -51,12 +51,30 @@ ACTION_KINDS: tuple[ActionKind, ...] = ("sync", "async_interruptible", "async_un
 ParserKind = Literal["structured", "ltl", "slurp", "gr1"]
 GR1_KEYS = ("env_init", "sys_init", "env_safety", "sys_safety", "env_liveness", "sys_liveness")
 _PROJECT_KEYS = {
-    "name", "sensors", "actions", "customs", "map", "specification", "options", "description",
-    "inputs", "outputs", "env_vars", "sys_vars", *GR1_KEYS,
+    "name",
+    "sensors",
+    "actions",
+    "customs",
+    "map",
+    "specification",
+    "options",
+    "description",
+    "inputs",
+    "outputs",
+    "env_vars",
+    "sys_vars",
+    *GR1_KEYS,
 }
 _OPTION_KEYS = {
-    "parser", "decompose", "convexify", "fastslow", "region_encoding", "semantics",
-    "use_region_bit_encoding", "synthesizer", "symbolic",
+    "parser",
+    "decompose",
+    "convexify",
+    "fastslow",
+    "region_encoding",
+    "semantics",
+    "use_region_bit_encoding",
+    "synthesizer",
+    "symbolic",
 }
 
 
@@ -72,7 +90,7 @@ class Action:
 class Options:
     """How to compile: the parser, map decomposition, region encoding, game semantics.
 
-    ``semantics`` is how initial states are read: ``"default"`` (for every initial input some
+    ``semantics`` is how initial states are read: ``"standard"`` (for every initial input some
     initial output wins, slugs's default) or ``"robotics"`` (slugs ``--sysInitRoboticsSemantics``,
     what LTLMoP runs: every state allowed by both initial conditions must win).
     """
@@ -82,7 +100,7 @@ class Options:
     convexify: bool = True
     fastslow: bool = False
     region_encoding: Literal["binary", "onehot"] = "binary"
-    semantics: Literal["default", "robotics"] = "default"
+    semantics: Literal["standard", "robotics"] = "standard"
 
 
 @dataclass(frozen=True)
@@ -186,7 +204,8 @@ def _node_of(node: yaml.Node | None, key: str) -> yaml.Node | None:
         return None
     for k, v in node.value:
         if isinstance(k, yaml.ScalarNode) and k.value == key:
-            return v
+            found: yaml.Node = v
+            return found
     return None
 
 
@@ -199,7 +218,9 @@ class _Yaml:
         try:
             self.raw = path.read_text(encoding="utf-8")
         except OSError as exc:
-            raise InputError(f"cannot read the project: {exc.strerror}", Location(self.file)) from None
+            raise InputError(
+                f"cannot read the project: {exc.strerror}", Location(self.file)
+            ) from None
         self.lines = self.raw.splitlines()
         try:
             self.node = yaml.compose(self.raw)
@@ -215,7 +236,9 @@ class _Yaml:
                 source_line=self.lines[line - 1] if line and line <= len(self.lines) else None,
             ) from None
         if not isinstance(data, dict):
-            raise InputError("a project file is a YAML mapping (key: value)", Location(self.file, 1, 1))
+            raise InputError(
+                "a project file is a YAML mapping (key: value)", Location(self.file, 1, 1)
+            )
         self.data: dict[str, Any] = data
 
     def error(self, message: str, key: str) -> InputError:
@@ -279,7 +302,7 @@ def _options(doc: _Yaml, default_parser: ParserKind) -> Options:
     choices: dict[str, tuple[Any, ...]] = {
         "parser": ("structured", "ltl", "slurp", "gr1"),
         "region_encoding": ("binary", "onehot"),
-        "semantics": ("default", "robotics"),
+        "semantics": ("standard", "robotics"),
     }
     for key in ("parser", "region_encoding", "semantics"):
         if key in raw:
@@ -309,9 +332,11 @@ def _specification(doc: _Yaml) -> tuple[SourceText, Path | None]:
             try:
                 text = spec_path.read_text(encoding="utf-8")
             except OSError:
-                raise doc.error(f"no such specification file {value.strip()!r}", "specification") from None
+                raise doc.error(
+                    f"no such specification file {value.strip()!r}", "specification"
+                ) from None
             return SourceText.of(text, str(spec_path)), spec_path
-    assert node is not None
+    assert isinstance(node, yaml.ScalarNode)
     if node.style in ("|", ">"):
         # the raw lines of the block: columns stay those of the project file
         first = node.start_mark.line + 1
@@ -375,7 +400,9 @@ def _from_yaml(path: Path) -> Project:
     ):
         for n in names:
             if n in seen:
-                raise doc.error(f"{n!r} is declared twice (as a {seen[n]} and as a {kind})", kind + "s")
+                raise doc.error(
+                    f"{n!r} is declared twice (as a {seen[n]} and as a {kind})", kind + "s"
+                )
             seen[n] = kind
     return Project(
         name=name,
@@ -406,14 +433,15 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     if suffix in (".yaml", ".yml"):
         return _from_yaml(file)
     raise InputError(
-        f"unknown project format {file.suffix!r} (expected .spec, .yaml or .yml)", Location(str(file))
+        f"unknown project format {file.suffix!r} (expected .spec, .yaml or .yml)",
+        Location(str(file)),
     )
 
 
 def project_to_yaml(
     project: Project, spec_file: str | None = None, map_file: str | None = None
 ) -> str:
-    """The native YAML form of ``project``; the sentences go to ``spec_file`` if given, else inline."""
+    """The native YAML form of ``project``; sentences go to ``spec_file`` if given, else inline."""
     data: dict[str, Any] = {"name": project.name}
     data["sensors"] = list(project.sensors)
     data["actions"] = [

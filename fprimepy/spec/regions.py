@@ -55,7 +55,7 @@ class Regions:
         return conj(literal(bit, values[bit], primed) for bit in self.encoding.bits)
 
     def region(self, name: str, primed: bool = False) -> Formula:
-        """"In region ``name``": the disjunction of its pieces' codes."""
+        """ "In region ``name``": the disjunction of its pieces' codes."""
         return disj(self.piece(p, primed) for p in self.mapping[name])
 
     def stay(self) -> Formula:
@@ -73,7 +73,5 @@ class Regions:
     def valid(self, primed: bool) -> Formula:
         """Exactly one piece (one-hot), or a code that names a piece (binary)."""
         if self.encoding.scheme == "onehot":
-            return disj(
-                conj(literal(q, q == p, primed) for q in self.pieces) for p in self.pieces
-            )
+            return disj(conj(literal(q, q == p, primed) for q in self.pieces) for p in self.pieces)
         return disj(self.piece(p, primed) for p in self.pieces)

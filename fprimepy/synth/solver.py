@@ -15,7 +15,12 @@ from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth.backend import Node
 from fprimepy.synth.fixpoint import Semantics, WinningRegion, losing_initial_states, solve_fixpoint
 from fprimepy.synth.progress import FixpointProgress
-from fprimepy.synth.strategy import SymbolicStrategy, build_strategy, enumerate_automaton
+from fprimepy.synth.strategy import (
+    Preference,
+    SymbolicStrategy,
+    build_strategy,
+    enumerate_automaton,
+)
 from fprimepy.synth.symbolic import SymbolicGame, build_symbolic
 
 __all__ = ("SEMANTICS", "Solution", "SolveStats", "Unrealizable", "solve")
@@ -72,7 +77,7 @@ class Solution:
     region: WinningRegion
     stats: SolveStats = field(default_factory=SolveStats)
     _strategy: SymbolicStrategy | None = None
-    _automaton: Automaton | None = None
+    _automata: dict[str, Automaton] = field(default_factory=dict)
 
     @property
     def game(self) -> GR1Game:
@@ -104,20 +109,26 @@ class Solution:
             self.stats.strategy_s += time.perf_counter() - start
         return self._strategy
 
-    def strategy(self, *, max_states: int | None = None) -> Automaton:
-        """The explicit strategy automaton (memoised).
+    def strategy(
+        self, *, max_states: int | None = None, prefer: Preference = "progress"
+    ) -> Automaton:
+        """The explicit strategy automaton (memoised; ``prefer``: see :func:`enumerate_automaton`).
 
         Raises:
             Unrealizable: if the game is unrealizable.
             OverflowError: if it would have more than ``max_states`` states.
         """
-        if self._automaton is None:
+        if prefer not in self._automata:
             symbolic = self.symbolic_strategy()
             start = time.perf_counter()
+            # slugs switches reordering off for extraction, too: the enumeration is then
+            # deterministic and no sifting runs between the many small restrictions
             self.symbolic.backend.set_reordering(False)
-            self._automaton = enumerate_automaton(symbolic, self.semantics, max_states=max_states)
+            self._automata[prefer] = enumerate_automaton(
+                symbolic, self.semantics, max_states=max_states, prefer=prefer
+            )
             self.stats.strategy_s += time.perf_counter() - start
-        return self._automaton
+        return self._automata[prefer]
 
     def dump_strategy(self, path: str | Path) -> None:
         """Write the symbolic strategy with dd's dump (see :meth:`SymbolicStrategy.dump`)."""

@@ -22,17 +22,18 @@ from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal, TypeAlias
 
 from fprimepy.logic import Automaton, AutState
-from fprimepy.synth.backend import Node
+from fprimepy.synth.backend import Bdd, Node
 from fprimepy.synth.fixpoint import Semantics, WinningRegion
 from fprimepy.synth.symbolic import SymbolicGame
 
-__all__ = ("SymbolicStrategy", "build_strategy", "enumerate_automaton")
+__all__ = ("Preference", "SymbolicStrategy", "build_strategy", "enumerate_automaton")
+
+Preference: TypeAlias = Literal["progress", "reuse"]
 
 _CANDIDATES = 64
-import os
-PREFER = os.environ.get("PREFER", "progress")
 """At most this many system moves are compared per (state, env move) when choosing one."""
 
 
@@ -96,6 +97,11 @@ def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:
     return SymbolicStrategy(g, region.z, moves)
 
 
+def _let(bdd: Bdd, values: dict[str, bool], u: Node) -> Node:
+    """``u`` with ``values`` substituted (dd logs a warning for an empty substitution)."""
+    return bdd.let(values, u) if values else u
+
+
 def _assignments(bdd: object, u: Node, care: tuple[str, ...]) -> list[dict[str, bool]]:
     """Every assignment of ``care`` satisfying ``u``, in a fixed order (binary counting)."""
     found = list(bdd.pick_iter(u, care_vars=set(care)))  # type: ignore[attr-defined]
@@ -120,7 +126,7 @@ def _initial_states(
         return [({v: a[v] for v in g.env_vars}, {v: a[v] for v in g.sys_vars}) for a in states]
     result = []
     for x in _assignments(bdd, bdd.exist(g.sys_vars, g.env_init), g.env_vars):
-        choices = bdd.let(x, start)
+        choices = _let(bdd, x, start)
         y = min(
             _first(bdd, choices, g.sys_vars, _CANDIDATES),
             key=lambda a: tuple(a[v] for v in g.sys_vars),
@@ -134,11 +140,18 @@ def enumerate_automaton(
     semantics: Semantics = "standard",
     *,
     max_states: int | None = None,
+    prefer: Preference = "progress",
 ) -> Automaton:
     """The explicit automaton of ``strategy``, breadth-first from the initial states.
 
     A state is (valuation, goal counter); ids are given in breadth-first order, environment moves
     in binary-counting order, so the result is deterministic for a given variable order.
+
+    Per (state, env move) ONE system move is kept: a move into a state already in the automaton
+    when there is one; otherwise ``prefer="progress"`` takes a move that reaches the pursued goal
+    (satisfying the most goals at once), ``prefer="reuse"`` a move that keeps the goal counter
+    (fewer counter values). Measured: grid 16x16 1,560 states with "progress" vs 1,796 with
+    "reuse"; GenBuf 5 13,742 vs 8,503.
 
     Raises:
         OverflowError: when the automaton would exceed ``max_states`` states.
@@ -155,6 +168,7 @@ def enumerate_automaton(
     queue: deque[int] = deque()
     # visited[c]: the valuations (over x', y') of the states with goal counter c, as a BDD
     visited = [bdd.false for _ in range(n_goals)]
+    supports = [tuple(bdd.support(goal)) for goal in g.sys_goals]
 
     def state_id(x: dict[str, bool], y: dict[str, bool], rank: int) -> int:
         key = (tuple(x[v] for v in env) + tuple(y[v] for v in sys), rank)
@@ -177,7 +191,7 @@ def enumerate_automaton(
         already satisfies (so no state waits on a goal it has just visited).
         """
         for done in range(n_goals):
-            if bdd.let(transition, g.sys_goals[rank]) != bdd.true:
+            if _let(bdd, {v: transition[v] for v in supports[rank]}, g.sys_goals[rank]) != bdd.true:
                 return rank, done
             rank = (rank + 1) % n_goals
         return rank, n_goals
@@ -187,7 +201,9 @@ def enumerate_automaton(
     ) -> tuple[dict[str, bool], int] | None:
         """ONE system move: into a state already in the automaton when possible (a move that
         reaches the goal first), else the move satisfying the most goals at once."""
-        reached = bdd.let(here | x_next, g.sys_goals[rank]) & options
+        known_values = here | x_next
+        goal_now = {v: known_values[v] for v in supports[rank] if v in known_values}
+        reached = _let(bdd, goal_now, g.sys_goals[rank]) & options
         moved: list[tuple[int, dict[str, bool], int]] = []
         for y_next in _first(bdd, reached, sys_p, _CANDIDATES):
             new_rank, progress = advance(rank, here | x_next | y_next)
@@ -196,10 +212,10 @@ def enumerate_automaton(
                 return ys, new_rank
             moved.append((progress, ys, new_rank))
         staying = options & ~reached
-        known = staying & bdd.let(x_next, visited[rank])
+        known = staying & _let(bdd, x_next, visited[rank])
         if known != bdd.false:
             return _one(known), rank
-        if moved and (PREFER == "progress" or staying == bdd.false):
+        if moved and (prefer == "progress" or staying == bdd.false):
             progress, ys, new_rank = max(moved, key=lambda m: m[0])
             return ys, new_rank
         if staying != bdd.false:
@@ -215,9 +231,9 @@ def enumerate_automaton(
         sid = queue.popleft()
         x, y, rank = values[sid]
         here = x | y
-        relation = bdd.let(here, strategy.moves[rank])
+        relation = _let(bdd, here, strategy.moves[rank])
         for x_next in _assignments(bdd, bdd.exist(sys_p, relation), env_p):
-            picked = choose(here, rank, x_next, bdd.let(x_next, relation))
+            picked = choose(here, rank, x_next, _let(bdd, x_next, relation))
             if picked is not None:
                 xs = {unprime[k]: b for k, b in x_next.items()}
                 successors[sid].append(state_id(xs, picked[0], picked[1]))

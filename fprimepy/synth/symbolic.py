@@ -30,7 +30,7 @@ from fprimepy.logic import (
 from fprimepy.logic.formula import variables
 from fprimepy.synth.backend import Backend, Bdd, Node, open_backend
 
-__all__ = ("SymbolicGame", "build_symbolic", "prime_name")
+__all__ = ("FormulaBuilder", "SymbolicGame", "build_symbolic", "conjoin", "prime_name")
 
 
 def prime_name(name: str) -> str:
@@ -38,7 +38,7 @@ def prime_name(name: str) -> str:
     return f"{name}'"
 
 
-class _Builder:
+class FormulaBuilder:
     """Formula trees to BDDs, memoised on the tree nodes (so shared subformulas are built once)."""
 
     def __init__(self, backend: Backend) -> None:
@@ -149,7 +149,7 @@ class SymbolicGame:
 
     def formula(self, f: Formula, primed: bool = False) -> Node:
         """The BDD of a formula over this game's variables."""
-        return _Builder(self.backend).build(f, primed)
+        return FormulaBuilder(self.backend).build(f, primed)
 
     def state_cube(self, values: dict[str, bool]) -> Node:
         return self.bdd.cube(values)
@@ -182,7 +182,7 @@ def build_symbolic(
     if be.name == "cudd":
         for name in primes:
             bdd.group({name: 2})
-    builder = _Builder(be)
+    builder = FormulaBuilder(be)
 
     def part(name: str) -> list[Node]:
         return [builder.build(c.formula) for c in getattr(game, name)]

@@ -123,12 +123,14 @@ class ComponentHarness(Generic[C]):
     # -------------------------------------------------------------- wiring
     def _connect(self) -> None:
         comp = self.component
-        special = {
+        special: dict[str, Callable[..., Any]] = {
             "command reg": lambda index, opcode: self.registered.append(opcode),
             "command resp": self._on_response,
             "event": lambda index, record: self.events.add(record),
             "telemetry": lambda index, record: self.tlm_records.add(record),
-            "time get": lambda index: self._time if self._time is not None else Time.from_float(self.clock.now()),
+            "time get": lambda index: (
+                self._time if self._time is not None else Time.from_float(self.clock.now())
+            ),
             "param get": lambda index, id: self.params.get(id, (ParamValid.INVALID, b"")),
             "param set": lambda index, id, value: self.saved_params.__setitem__(id, bytes(value)),
         }
@@ -260,13 +262,17 @@ class ComponentHarness(Generic[C]):
     def event_args(self, name: str) -> list[tuple[Any, ...]]:
         return [r.args for r in self.events[name]]
 
-    def assert_cmd_response(self, index: int, mnemonic: str, response: CmdResponse, seq: int | None = None) -> None:
+    def assert_cmd_response(
+        self, index: int, mnemonic: str, response: CmdResponse, seq: int | None = None
+    ) -> None:
         """F Prime's ``ASSERT_CMD_RESPONSE(index, opcode, seq, response)``."""
         if index >= len(self.cmd_responses):
             raise AssertionError(f"only {len(self.cmd_responses)} command response(s), no #{index}")
         got = self.cmd_responses[index]
         want = (mnemonic, response) if seq is None else (mnemonic, response, seq)
-        have = (got.mnemonic, got.response) if seq is None else (got.mnemonic, got.response, got.seq)
+        have = (
+            (got.mnemonic, got.response) if seq is None else (got.mnemonic, got.response, got.seq)
+        )
         if have != want:
             raise AssertionError(f"command response #{index} is {have}, expected {want}")
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import difflib
 import importlib
+import itertools
 import sys
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -19,7 +20,7 @@ import networkx as nx
 
 from fprimepy.core.component import Component
 from fprimepy.core.fw import Cmd, CmdReg, CmdResponsePort, Log, PrmGet, PrmSet, TimeGet, Tlm
-from fprimepy.core.model import FAULT_EVENT, DROPPED_CHANNEL, ComponentModel
+from fprimepy.core.model import DROPPED_CHANNEL, FAULT_EVENT, ComponentModel
 from fprimepy.errors import InputError, Location
 from fprimepy.topology.schema import ConnectionSpec, TopologySpec, load_topology_spec
 from fprimepy.topology.yamlsource import location_of
@@ -67,17 +68,25 @@ class Topology:
     def model(self, instance: str) -> ComponentModel:
         return self.classes[instance].__fprimepy_model__
 
-    def instantiate(self, overrides: dict[str, dict[str, Any]] | None = None) -> dict[str, Component]:
+    def instantiate(
+        self, overrides: dict[str, dict[str, Any]] | None = None
+    ) -> dict[str, Component]:
         """Create every instance (unconnected), in declaration order."""
         instances: dict[str, Component] = {}
         for name, ispec in self.spec.instances.items():
             init = {**ispec.init, **(overrides or {}).get(name, {})}
             try:
                 instances[name] = self.classes[name](
-                    name, base_id=ispec.base_id, queue_size=ispec.queue_size, priority=ispec.priority, **init
+                    name,
+                    base_id=ispec.base_id,
+                    queue_size=ispec.queue_size,
+                    priority=ispec.priority,
+                    **init,
                 )
             except TypeError as exc:
-                raise InputError(f"instance {name}: bad init arguments: {exc}", Location(self.source)) from None
+                raise InputError(
+                    f"instance {name}: bad init arguments: {exc}", Location(self.source)
+                ) from None
             except ValueError as exc:
                 raise InputError(f"instance {name}: {exc}", Location(self.source)) from None
         return instances
@@ -86,7 +95,18 @@ class Topology:
         from rich.table import Table
 
         table = Table(title=f"topology {self.name} ({self.source})", title_justify="left")
-        for col in ("instance", "class", "kind", "base id", "queue", "ports in/out", "cmds", "events", "tlm", "prm"):
+        for col in (
+            "instance",
+            "class",
+            "kind",
+            "base id",
+            "queue",
+            "ports in/out",
+            "cmds",
+            "events",
+            "tlm",
+            "prm",
+        ):
             table.add_column(col)
         for name, ispec in self.spec.instances.items():
             m = self.model(name)
@@ -124,7 +144,9 @@ def load_topology(path: Path | str) -> Topology:
     for extra in (folder, str(Path.cwd())):
         if extra not in sys.path:
             sys.path.insert(0, extra)
-    classes = {name: _resolve(name, ispec.class_, source, raw) for name, ispec in spec.instances.items()}
+    classes = {
+        name: _resolve(name, ispec.class_, source, raw) for name, ispec in spec.instances.items()
+    }
     models = {name: cls.__fprimepy_model__ for name, cls in classes.items()}
     _check_id_ranges(spec, models, raw)
     connections = [_check_direct(c, models, source) for c in direct]
@@ -146,25 +168,37 @@ def _resolve(instance: str, dotted: str, source: str, raw: Any) -> type[Componen
     where = location_of(source, raw, ("instances", instance, "class"))
     module_name, _, attr = dotted.rpartition(".")
     if not module_name:
-        raise InputError(f"instance {instance}: class {dotted!r} must be a dotted path (module.Class)", where)
+        raise InputError(
+            f"instance {instance}: class {dotted!r} must be a dotted path (module.Class)", where
+        )
     try:
         module = importlib.import_module(module_name)
     except ImportError as exc:
-        raise InputError(f"instance {instance}: unknown class {dotted!r} (cannot import {module_name}: {exc})", where) from None
+        raise InputError(
+            f"instance {instance}: unknown class {dotted!r} (cannot import {module_name}: {exc})",
+            where,
+        ) from None
     cls = getattr(module, attr, None)
     if cls is None:
-        names = [n for n, v in vars(module).items() if isinstance(v, type) and issubclass(v, Component)]
-        raise InputError(f"instance {instance}: unknown class {dotted!r}{_suggest(attr, names)}", where)
-    if not (isinstance(cls, type) and issubclass(cls, Component)) or vars(cls).get("__fprimepy_abstract__"):
+        names = [
+            n for n, v in vars(module).items() if isinstance(v, type) and issubclass(v, Component)
+        ]
+        raise InputError(
+            f"instance {instance}: unknown class {dotted!r}{_suggest(attr, names)}", where
+        )
+    if not (isinstance(cls, type) and issubclass(cls, Component)) or vars(cls).get(
+        "__fprimepy_abstract__"
+    ):
         raise InputError(f"instance {instance}: {dotted} is not a concrete component class", where)
     return cls
 
 
 def _check_id_ranges(spec: TopologySpec, models: dict[str, ComponentModel], raw: Any) -> None:
     spans = sorted(
-        (ispec.base_id, ispec.base_id + models[name].id_span, name) for name, ispec in spec.instances.items()
+        (ispec.base_id, ispec.base_id + models[name].id_span, name)
+        for name, ispec in spec.instances.items()
     )
-    for (lo1, hi1, a), (lo2, hi2, b) in zip(spans, spans[1:], strict=False):
+    for (lo1, hi1, a), (lo2, hi2, b) in itertools.pairwise(spans):
         if lo2 < hi1:
             raise InputError(
                 f"instance {b}: ids {lo2:#x}..{hi2 - 1:#x} overlap those of {a} ({lo1:#x}..{hi1 - 1:#x})",
@@ -176,7 +210,9 @@ def _check_direct(c: ConnectionSpec, models: dict[str, ComponentModel], source: 
     where = Location(source, c.line)
     for inst in (c.source, c.target):
         if inst not in models:
-            raise InputError(f"connection {c}: unknown instance {inst!r}{_suggest(inst, models)}", where)
+            raise InputError(
+                f"connection {c}: unknown instance {inst!r}{_suggest(inst, models)}", where
+            )
     out_model, in_model = models[c.source], models[c.target]
     out = out_model.outputs.get(c.source_port)
     if out is None:
@@ -191,16 +227,29 @@ def _check_direct(c: ConnectionSpec, models: dict[str, ComponentModel], source: 
             where,
         )
     if c.source_index >= out.size:
-        raise InputError(f"connection {c}: {c.source}.{c.source_port} has {out.size} port(s)", where)
+        raise InputError(
+            f"connection {c}: {c.source}.{c.source_port} has {out.size} port(s)", where
+        )
     if c.target_index >= inp.size:
-        raise InputError(f"connection {c}: {c.target}.{c.target_port} has {inp.size} port(s)", where)
+        raise InputError(
+            f"connection {c}: {c.target}.{c.target_port} has {inp.size} port(s)", where
+        )
     if out.port_type is not inp.port_type:
         raise InputError(
             f"connection {c}: port type mismatch: {c.source}.{c.source_port} is {out.port_type.__name__}, "
             f"{c.target}.{c.target_port} is {inp.port_type.__name__}",
             where,
         )
-    return Connection(c.source, c.source_port, c.source_index, c.target, c.target_port, c.target_index, "direct", c.line)
+    return Connection(
+        c.source,
+        c.source_port,
+        c.source_index,
+        c.target,
+        c.target_port,
+        c.target_index,
+        "direct",
+        c.line,
+    )
 
 
 def _check_outputs_once(connections: list[Connection], source: str) -> None:
@@ -227,7 +276,11 @@ def _port_of_type(model: ComponentModel, port_type: type, direction: str) -> str
 
 # pattern kind -> [(special output kind on each instance, the target's port type, direction of that port)]
 _PATTERNS: dict[str, list[tuple[str, type, str]]] = {
-    "command": [("command reg", CmdReg, "in"), ("command recv", Cmd, "out"), ("command resp", CmdResponsePort, "in")],
+    "command": [
+        ("command reg", CmdReg, "in"),
+        ("command recv", Cmd, "out"),
+        ("command resp", CmdResponsePort, "in"),
+    ],
     "event": [("event", Log, "in")],
     "telemetry": [("telemetry", Tlm, "in")],
     "param": [("param get", PrmGet, "in"), ("param set", PrmSet, "in")],
@@ -251,7 +304,9 @@ def _expand_patterns(
             continue
         where = location_of(spec.source, raw, ("patterns", kind))
         if target not in models:
-            raise InputError(f"{kind} pattern: unknown instance {target!r}{_suggest(target, models)}", where)
+            raise InputError(
+                f"{kind} pattern: unknown instance {target!r}{_suggest(target, models)}", where
+            )
         tmodel = models[target]
         ports = {}
         for special, ptype, direction in roles:
@@ -265,28 +320,93 @@ def _expand_patterns(
         for name, model in models.items():
             if not all(model.special(s) for s, _, _ in roles):
                 continue
-            if any((name, model.special(s)) in used_out or (name, model.special(s)) in used_in for s, _, _ in roles):
+            if any(
+                (name, model.special(s)) in used_out or (name, model.special(s)) in used_in
+                for s, _, _ in roles
+            ):
                 continue
             if kind == "command":
-                slot = _free_slot(taken, tmodel, target, ports["command reg"], ports["command recv"])
+                slot = _free_slot(
+                    taken, tmodel, target, ports["command reg"], ports["command recv"]
+                )
                 if slot is None:
-                    raise InputError(f"command pattern: {target} has no free command slot for {name}", where)
-                result.append(Connection(name, model.special("command reg") or "", 0, target, ports["command reg"], slot, kind))
-                result.append(Connection(target, ports["command recv"], slot, name, model.special("command recv") or "", 0, kind))
-                result.append(Connection(name, model.special("command resp") or "", 0, target, ports["command resp"], 0, kind))
+                    raise InputError(
+                        f"command pattern: {target} has no free command slot for {name}", where
+                    )
+                result.append(
+                    Connection(
+                        name,
+                        model.special("command reg") or "",
+                        0,
+                        target,
+                        ports["command reg"],
+                        slot,
+                        kind,
+                    )
+                )
+                result.append(
+                    Connection(
+                        target,
+                        ports["command recv"],
+                        slot,
+                        name,
+                        model.special("command recv") or "",
+                        0,
+                        kind,
+                    )
+                )
+                result.append(
+                    Connection(
+                        name,
+                        model.special("command resp") or "",
+                        0,
+                        target,
+                        ports["command resp"],
+                        0,
+                        kind,
+                    )
+                )
             elif kind == "param":
                 slot = _free_slot(taken, tmodel, target, ports["param get"], ports["param set"])
                 if slot is None:
-                    raise InputError(f"param pattern: {target} has no free parameter slot for {name}", where)
-                result.append(Connection(name, model.special("param get") or "", 0, target, ports["param get"], slot, kind))
-                result.append(Connection(name, model.special("param set") or "", 0, target, ports["param set"], slot, kind))
+                    raise InputError(
+                        f"param pattern: {target} has no free parameter slot for {name}", where
+                    )
+                result.append(
+                    Connection(
+                        name,
+                        model.special("param get") or "",
+                        0,
+                        target,
+                        ports["param get"],
+                        slot,
+                        kind,
+                    )
+                )
+                result.append(
+                    Connection(
+                        name,
+                        model.special("param set") or "",
+                        0,
+                        target,
+                        ports["param set"],
+                        slot,
+                        kind,
+                    )
+                )
             else:
                 special, _, _ = roles[0]
-                result.append(Connection(name, model.special(special) or "", 0, target, ports[special], 0, kind))
+                result.append(
+                    Connection(
+                        name, model.special(special) or "", 0, target, ports[special], 0, kind
+                    )
+                )
     return result
 
 
-def _free_slot(taken: dict[tuple[str, str], set[int]], model: ComponentModel, target: str, a: str, b: str) -> int | None:
+def _free_slot(
+    taken: dict[tuple[str, str], set[int]], model: ComponentModel, target: str, a: str, b: str
+) -> int | None:
     size = min(_size(model, a), _size(model, b))
     used_a = taken.setdefault((target, a), set())
     used_b = taken.setdefault((target, b), set())
@@ -306,11 +426,17 @@ def _size(model: ComponentModel, port: str) -> int:
 def _check_special_ports(
     spec: TopologySpec, models: dict[str, ComponentModel], connections: list[Connection], raw: Any
 ) -> None:
-    connected = {(c.source, c.source_port) for c in connections} | {(c.target, c.target_port) for c in connections}
+    connected = {(c.source, c.source_port) for c in connections} | {
+        (c.target, c.target_port) for c in connections
+    }
     for name, model in models.items():
         required: list[tuple[str, str]] = []
         if model.commands:
-            required += [("command recv", "commands"), ("command reg", "commands"), ("command resp", "commands")]
+            required += [
+                ("command recv", "commands"),
+                ("command reg", "commands"),
+                ("command resp", "commands"),
+            ]
         if any(e != FAULT_EVENT for e in model.events):
             required.append(("event", "events"))
         if any(c != DROPPED_CHANNEL for c in model.channels):
@@ -334,7 +460,9 @@ def _pattern_for(special: str) -> str:
     return special
 
 
-def _graph(spec: TopologySpec, models: dict[str, ComponentModel], connections: list[Connection]) -> nx.MultiDiGraph:
+def _graph(
+    spec: TopologySpec, models: dict[str, ComponentModel], connections: list[Connection]
+) -> nx.MultiDiGraph:
     g = nx.MultiDiGraph()
     for name, ispec in spec.instances.items():
         g.add_node(name, cls=ispec.class_, kind=models[name].kind)
@@ -344,7 +472,9 @@ def _graph(spec: TopologySpec, models: dict[str, ComponentModel], connections: l
     return g
 
 
-def _check_sync_cycles(graph: nx.MultiDiGraph, models: dict[str, ComponentModel], source: str) -> None:
+def _check_sync_cycles(
+    graph: nx.MultiDiGraph, models: dict[str, ComponentModel], source: str
+) -> None:
     # Pattern connections into the services (registration, telemetry, parameters, time) end in
     # handlers that make no synchronous calls, so only commands sent by the dispatcher can recurse.
     sync = nx.DiGraph()
@@ -360,5 +490,6 @@ def _check_sync_cycles(graph: nx.MultiDiGraph, models: dict[str, ComponentModel]
     path = " -> ".join([cycle[0][0], *(b for _, b in cycle)])
     first: Connection = sync.edges[cycle[0][0], cycle[0][1]]["connection"]
     raise InputError(
-        f"cycle of synchronous calls: {path} (each call would wait on the next forever)", Location(source, first.line)
+        f"cycle of synchronous calls: {path} (each call would wait on the next forever)",
+        Location(source, first.line),
     )

@@ -100,7 +100,9 @@ class Deployment:
     def spawn(self, coro: Coroutine[Any, Any, None], *, name: str) -> None:
         if self._tg is None:
             coro.close()
-            raise RuntimeError(f"deployment {self.topology.name} is not running; cannot start {name}")
+            raise RuntimeError(
+                f"deployment {self.topology.name} is not running; cannot start {name}"
+            )
         task = self._tg.create_task(coro, name=name)
         self._tasks.add(task)
         task.add_done_callback(self._tasks.discard)
@@ -162,7 +164,9 @@ class Deployment:
             started: asyncio.Future[None] = loop.create_future()
             if component.kind == "active":
                 assert self._tg is not None
-                task = self._tg.create_task(self._guard_start(component, started), name=component.name)
+                task = self._tg.create_task(
+                    self._guard_start(component, started), name=component.name
+                )
                 self._active[component.name] = task
                 await asyncio.wait((started, task), return_when=asyncio.FIRST_COMPLETED)
                 if not started.done():
@@ -173,16 +177,23 @@ class Deployment:
                 try:
                     await component._start(started)
                 except Exception as exc:
-                    raise StartError(f"{component.name} failed to start: {type(exc).__name__}: {exc}") from exc
+                    raise StartError(
+                        f"{component.name} failed to start: {type(exc).__name__}: {exc}"
+                    ) from exc
             for period, callback, name, priority in component._timers:
-                self.spawn(component._run_timer(period, callback, name, priority), name=f"{component.name}.{name}")
+                self.spawn(
+                    component._run_timer(period, callback, name, priority),
+                    name=f"{component.name}.{name}",
+                )
 
     async def _guard_start(self, component: Component, started: asyncio.Future[None]) -> None:
         try:
             await component._start(started)
         except Exception as exc:
             if not started.done():
-                raise StartError(f"{component.name} failed to start: {type(exc).__name__}: {exc}") from exc
+                raise StartError(
+                    f"{component.name} failed to start: {type(exc).__name__}: {exc}"
+                ) from exc
             raise
 
     async def _stop_all(self) -> None:
@@ -216,7 +227,11 @@ class Deployment:
         """Let active components empty their queues (the loop keeps running)."""
         for _ in range(rounds):
             await settle()
-            if not any(c._queue is not None and len(c._queue) for c in self.instances.values() if c.kind == "active"):
+            if not any(
+                c._queue is not None and len(c._queue)
+                for c in self.instances.values()
+                if c.kind == "active"
+            ):
                 return
 
     async def _drain_now(self) -> None:
@@ -245,21 +260,27 @@ class Deployment:
                 if entry.opcode == name_or_opcode:
                     return entry
             raise InputError(f"unknown opcode {name_or_opcode:#x}")
-        entry = self.commands.get(name_or_opcode)
-        if entry is None:
+        found = self.commands.get(name_or_opcode)
+        if found is None:
             import difflib
 
             close = difflib.get_close_matches(name_or_opcode, list(self.commands), n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise InputError(f"unknown command {name_or_opcode!r}{hint}")
-        return entry
+        return found
 
     async def command(self, name_or_opcode: str | int, args: Any = None) -> CmdResponse:
         """Send a command through the command dispatcher and wait for its response."""
         dispatcher = self.pattern_target("command")
         submit = getattr(dispatcher, "submit", None)
         if submit is None:
-            raise RuntimeFault(f"deployment {self.topology.name} has no command dispatcher (patterns: command)")
-        opcode = name_or_opcode if isinstance(name_or_opcode, int) else self.command_entry(name_or_opcode).opcode
+            raise RuntimeFault(
+                f"deployment {self.topology.name} has no command dispatcher (patterns: command)"
+            )
+        opcode = (
+            name_or_opcode
+            if isinstance(name_or_opcode, int)
+            else self.command_entry(name_or_opcode).opcode
+        )
         response: CmdResponse = await submit(opcode, args)
         return response

@@ -114,7 +114,9 @@ def load_topology_spec(path: Path | str) -> tuple[TopologySpec, list[ConnectionS
     source = str(path)
     raw = load_yaml(path)
     if not isinstance(raw, dict):
-        raise InputError("a topology file must be a mapping with 'instances'", Location(source, 1, 1))
+        raise InputError(
+            "a topology file must be a mapping with 'instances'", Location(source, 1, 1)
+        )
     try:
         spec = TopologySpec.model_validate({**raw, "source": source})
     except pydantic.ValidationError as exc:

@@ -77,7 +77,9 @@ def load_yaml(path: Path | str, text: str | None = None) -> Any:
         mark = exc.problem_mark or exc.context_mark
         where = Location(source, mark.line + 1, mark.column + 1) if mark else Location(source)
         line = text.splitlines()[mark.line] if mark and mark.line < len(text.splitlines()) else None
-        raise InputError(f"malformed YAML: {exc.problem or exc.context}", where, source_line=line) from None
+        raise InputError(
+            f"malformed YAML: {exc.problem or exc.context}", where, source_line=line
+        ) from None
     finally:
         loader.dispose()
 
@@ -87,12 +89,8 @@ def location_of(source: str, data: Any, path: tuple[int | str, ...]) -> Location
     line, col = getattr(data, "line", None), getattr(data, "col", None)
     node = data
     for key in path:
-        lines = getattr(node, "lines", None)
-        if isinstance(node, LineDict) and isinstance(key, str) and key in node:
-            line, col = lines[key] if lines else (line, col)
-            node = node[key]
-        elif isinstance(node, LineList) and isinstance(key, int) and 0 <= key < len(node):
-            line, col = lines[key] if lines else (line, col)
+        if (isinstance(node, LineDict) and isinstance(key, str) and key in node) or (isinstance(node, LineList) and isinstance(key, int) and 0 <= key < len(node)):
+            line, col = node.lines[key]
             node = node[key]
         else:
             break

@@ -15,9 +15,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from shapely.geometry import box  # noqa: E402
+from shapely.geometry import box
 
-from fprimepy.maps import Region, RegionMap, decompose  # noqa: E402
+from fprimepy.maps import Region, RegionMap, decompose
 
 RECTANGLES = 100
 SIZE = 1000.0

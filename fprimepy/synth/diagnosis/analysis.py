@@ -15,7 +15,7 @@ sub-specification still fails in the same way.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Literal
 
 from fprimepy.synth.diagnosis.operators import (
@@ -54,10 +54,14 @@ class Cause:
     goals: tuple[Item, ...] = ()
     candidates: tuple[Item, ...] = ()
     context: tuple[Item, ...] = ()
+    semantics: Semantics = "standard"
 
     def still_fails(self, sel: Selection, keep: Sequence[Item]) -> bool:
         """Whether the sub-specification ``keep + context`` fails in the same way."""
-        return _PREDICATES[(self.agent, self.name)](sel, (*keep, *self.context))
+        chosen = (*keep, *self.context)
+        if self.agent == "system" and self.name in ("deadlock", "livelock"):
+            return _unrealizable(sel, chosen, self.semantics)
+        return _PREDICATES[(self.agent, self.name)](sel, chosen)
 
 
 def _is_false(g: SymbolicGame, u: object) -> bool:
@@ -100,12 +104,9 @@ def _sys_goal_trans(sel: Selection, keep: Sequence[Item]) -> bool:
     return _is_false(g, g.env_init & g.sys_init & runs)
 
 
-def _unrealizable(semantics: Semantics) -> Predicate:
-    def predicate(sel: Selection, keep: Sequence[Item]) -> bool:
-        g = sel.symbolic(keep)
-        return not solve_fixpoint(g, semantics=semantics).realizable
-
-    return predicate
+def _unrealizable(sel: Selection, keep: Sequence[Item], semantics: Semantics) -> bool:
+    g = sel.symbolic(keep)
+    return not solve_fixpoint(g, semantics=semantics).realizable
 
 
 # -- environment side (the system's safety limits the system's moves) ----------------------------
@@ -168,13 +169,7 @@ _PREDICATES: dict[tuple[Agent | None, CauseName], Predicate] = {
 }
 
 
-def _register_semantics(semantics: Semantics) -> None:
-    predicate = _unrealizable(semantics)
-    _PREDICATES[("system", "deadlock")] = predicate
-    _PREDICATES[("system", "livelock")] = predicate
-
-
-def _system_cause(sel: Selection) -> Cause:
+def _system_cause(sel: Selection, semantics: Semantics) -> Cause:
     items = sel.items
     inits = [i for i in items if i.part in ("env_init", "sys_init")]
     safety = [i for i in items if i.part in ("env_safety", "sys_safety")]
@@ -185,7 +180,7 @@ def _system_cause(sel: Selection) -> Cause:
     def cause(
         name: CauseName, gs: Sequence[Item], cands: Sequence[Item], ctx: Sequence[Item] = ()
     ) -> Cause:
-        return Cause("system", name, tuple(gs), tuple(cands), tuple(ctx))
+        return Cause("system", name, tuple(gs), tuple(cands), tuple(ctx), semantics)
 
     checks: list[Cause] = [
         cause("init_unsat", (), sel.of("sys_init")),
@@ -251,14 +246,8 @@ def _environment_cause(sel: Selection) -> Cause | None:
 
 def find_cause(sel: Selection, semantics: Semantics) -> Cause:
     """The first cause of failure of the whole specification (``realizable`` when none)."""
-    _register_semantics(semantics)
     full = sel.symbolic(sel.items)
     if not solve_fixpoint(full, semantics=semantics).realizable:
-        return _system_cause(sel)
+        return _system_cause(sel, semantics)
     env = _environment_cause(sel)
     return env if env is not None else Cause(None, "realizable")
-
-
-def without_goals(g: SymbolicGame) -> SymbolicGame:
-    """``g`` with the single goal TRUE (the safety game)."""
-    return replace(g, sys_goals=(g.bdd.true,))

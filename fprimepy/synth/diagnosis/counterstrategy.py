@@ -139,7 +139,8 @@ class Counterstrategy:
         inputs = _first(bdd, beaten, g.env_vars) if beaten != bdd.false else None
         if inputs is None:
             return []
-        return [dict(a) for a in bdd.pick_iter(bdd.let(inputs, start), care_vars=set(g.sys_vars))]
+        answers = bdd.pick_iter(bdd.let(inputs, start), care_vars=set(g.sys_vars))
+        return [inputs | dict(a) for a in answers]
 
     def automaton(self, *, max_states: int = 10_000) -> Automaton:
         """The explicit counterstrategy: each state lists every system answer to the environment's

@@ -1,0 +1,59 @@
+"""Clocks: the virtual clock wakes sleepers in deadline order; autojump runs to the next deadline."""
+
+from __future__ import annotations
+
+import asyncio
+
+from fprimepy import RealClock, VirtualClock
+
+
+async def test_virtual_clock_wakes_sleepers_in_deadline_order_fifo_among_equals() -> None:
+    clock = VirtualClock()
+    woke: list[tuple[str, float]] = []
+
+    async def sleeper(name: str, t: float) -> None:
+        await clock.sleep_until(t)
+        woke.append((name, clock.now()))
+
+    tasks = [
+        asyncio.create_task(sleeper(n, t))
+        for n, t in (("c", 3.0), ("a", 1.0), ("b", 3.0), ("d", 9.0))
+    ]
+    await clock.advance(5.0)
+    assert woke == [("a", 1.0), ("c", 3.0), ("b", 3.0)]
+    assert clock.now() == 5.0
+    await clock.advance(4.0)
+    assert woke[-1] == ("d", 9.0)
+    await asyncio.gather(*tasks)
+
+
+async def test_consequences_of_a_wake_up_happen_before_the_next_deadline() -> None:
+    clock = VirtualClock()
+    log: list[str] = []
+
+    async def chain() -> None:
+        await clock.sleep(1.0)
+        log.append(f"first at {clock.now()}")
+        await clock.sleep(1.0)
+        log.append(f"second at {clock.now()}")
+
+    task = asyncio.create_task(chain())
+    await clock.advance(10.0)
+    assert log == ["first at 1.0", "second at 2.0"]
+    await task
+
+
+async def test_autojump_moves_time_whenever_everything_waits() -> None:
+    clock = VirtualClock(autojump=True)
+    jumper = asyncio.create_task(clock.run_autojump())
+    await clock.sleep(3600.0)
+    assert clock.now() == 3600.0
+    jumper.cancel()
+    await asyncio.gather(jumper, return_exceptions=True)
+
+
+async def test_real_clock_starts_near_zero_and_sleeps() -> None:
+    clock = RealClock()
+    start = clock.now()
+    await clock.sleep(0.01)
+    assert 0.0 <= start < clock.now()
