@@ -109,6 +109,7 @@ def _draw_pieces(ax: Axes, decomposition: Decomposition, route: Sequence[str]) -
             linespacing=1.0,
             parse_math=False,
             zorder=6,
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.6},
         )
     if route:
         xs, ys = zip(*(decomposition.piece(name).point for name in route), strict=True)

@@ -8,7 +8,7 @@ units with the y axis flipped (``y = -y_pixel``), so distances such as LTLMoP's 
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -219,20 +219,30 @@ class Decomposition:
                 return piece
         return None
 
-    def path(self, from_piece: str, to_piece: str) -> list[str]:
+    def path(self, from_piece: str, to_piece: str, *, avoid: Iterable[str] = ()) -> list[str]:
         """The shortest chain of adjacent pieces from one piece to another, both included.
 
-        Edges are weighted by the distance between the pieces' points (Dijkstra).
+        Edges are weighted by the distance between the pieces' points (Dijkstra). Pieces of the
+        regions in ``avoid`` (say, ``nofly`` for a drone) are not passed through.
         """
         self.piece(from_piece)
         self.piece(to_piece)
+        avoided = set(avoid)
+        for region in avoided:
+            self.pieces_of(region)
+        allowed = [
+            p.name
+            for p in self.pieces
+            if p.name in (from_piece, to_piece) or not (p.regions & avoided)
+        ]
         try:
             route: list[str] = nx.shortest_path(
-                self.adjacency, from_piece, to_piece, weight="weight"
+                self.adjacency.subgraph(allowed), from_piece, to_piece, weight="weight"
             )
         except nx.NetworkXNoPath:
+            around = f" avoiding {', '.join(sorted(avoided))}" if avoided else ""
             raise InputError(
-                f"no path from {from_piece} to {to_piece}: the map is not connected there",
+                f"no path from {from_piece} to {to_piece}{around}: the map is not connected there",
                 Location(self.region_map.source) if self.region_map.source else None,
             ) from None
         return route

@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import itertools
+import random
 
 import pytest
 from mapkit import SPECS, poly, rect, square_map
+from shapely.affinity import rotate, translate
+from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
 
 from fprimepy.errors import InputError
-from fprimepy.maps import OTHERS, Decomposition, as_pieces, decompose, load_map
+from fprimepy.maps import OTHERS, Decomposition, Region, as_pieces, decompose, load_map
 from fprimepy.maps.convex import is_convex
 
 
@@ -131,6 +134,14 @@ def test_path_follows_adjacent_pieces_by_distance() -> None:
     assert pieces.path(left, left) == [left]
 
 
+def test_path_can_avoid_the_pieces_of_regions() -> None:
+    pieces = decompose(load_map(SPECS / "rescap" / "map.yaml"))
+    route = pieces.path("p1", "p11", avoid=["nofly"])
+    assert route[0] == "p1" and route[-1] == "p11"
+    assert all("nofly" not in pieces.piece(name).regions for name in route)
+    assert len(route) > len(pieces.path("p1", "p11"))
+
+
 def test_path_between_disconnected_pieces_is_an_error() -> None:
     pieces = decompose(square_map(rect("a", 0, 0, 4, 4), rect("wall", 4, 0, 6, 10, obstacle=True)))
     a = pieces.pieces_of("a")[0].name
@@ -199,3 +210,29 @@ def test_landmine_lake_is_cut_out_and_the_depot_reaches_every_field() -> None:
         for piece in pieces.mapping[field]:
             route = pieces.path(depot, piece)
             assert route[-1] == piece
+
+
+# --- random maps --------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_overlapping_polygons_give_a_convex_partition(seed: int) -> None:
+    """Rotated rectangles and triangles in general position: every float path of the overlay."""
+    rng = random.Random(seed)
+    regions = []
+    for k in range(8):
+        cx, cy = rng.uniform(10, 90), rng.uniform(10, 90)
+        if k % 2:
+            shape = box(-rng.uniform(5, 25), -rng.uniform(5, 25), rng.uniform(5, 25), 8)
+            shape = rotate(shape, rng.uniform(0, 180), origin=(0, 0))
+        else:
+            shape = Polygon([(rng.uniform(-25, 25), rng.uniform(-25, 25)) for _ in range(3)])
+        regions.append(Region(f"r{k}", translate(shape, cx, cy), obstacle=k == 7))
+    world = square_map(*regions, size=100)
+    pieces = decompose(world)
+    free = world.region("r7").polygon.intersection(box(0, 0, 100, 100))
+    assert_partition(pieces, 100 * 100 - free.area)
+    for name in pieces.region_names:
+        inside = world.region(name).polygon.intersection(box(0, 0, 100, 100)).difference(free)
+        covered = sum(p.area for p in pieces.pieces_of(name))
+        assert covered == pytest.approx(inside.area, abs=1e-6 * 100 * 100)

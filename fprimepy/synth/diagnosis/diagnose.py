@@ -44,7 +44,12 @@ def diagnose(
         cause=cause.name,
         goals=indices,
         message=ltlmop_message(cause.agent, cause.name, indices),
-        core=tuple(item.conjunct for item in found),
+        core=tuple(
+            sorted(
+                (item.conjunct for item in found),
+                key=lambda c: (c.origin.file or "", c.origin.line or 0),
+            )
+        ),
         semantics=semantics,
     )
 

@@ -1,0 +1,185 @@
+"""Diagnosis of LTLMoP's own failing examples: every commented case of ``unsynth_simple.spec``,
+uncommented one at a time, and ``unsynth_counter.spec``; compiled by ``fprimepy.spec``."""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from rich.console import Console
+
+from fprimepy.logic import GR1Game
+from fprimepy.spec import compile_path
+from fprimepy.synth.diagnosis import diagnose, explain
+
+UNSYNTH = Path("/work/shared/corpus/ltlmop/unsynth")
+SIMPLE = UNSYNTH / "unsynth_simple.spec"
+SPEC_HEADER = "Spec: # Specification in structured English\n"
+
+pytestmark = pytest.mark.skipif(not SIMPLE.is_file(), reason="the LTLMoP corpus is not here")
+
+
+def cases() -> list[tuple[str, list[str]]]:
+    """The ``##Title`` blocks of the Spec section, each with its sentences uncommented."""
+    body = SIMPLE.read_text().partition(SPEC_HEADER)[2]
+    found: list[tuple[str, list[str]]] = []
+    title, lines = "", []
+    for raw in body.splitlines():
+        if raw.startswith("##"):
+            if title and lines:
+                found.append((title, lines))
+            title, lines = raw.strip("#").strip(), []
+            continue
+        sentence = (raw[1:] if raw.startswith("#") else raw).strip()
+        if sentence:
+            lines.append(sentence)
+    if title and lines:
+        found.append((title, lines))
+    return found
+
+
+def write_case(directory: Path, name: str, sentences: list[str]) -> Path:
+    """The corpus file with only ``sentences`` in its Spec section. The cases use the sensor
+    ``person``, which the file leaves disabled, so it is enabled; the map path is made absolute."""
+    head = SIMPLE.read_text().partition(SPEC_HEADER)[0]
+    head = head.replace("person, 0", "person, 1")
+    head = head.replace(
+        "../firefighting/floorplan.regions",
+        str(UNSYNTH.parent / "firefighting" / "floorplan.regions"),
+    )
+    path = directory / f"{name}.spec"
+    path.write_text(head + SPEC_HEADER + "\n".join(sentences) + "\n")
+    return path
+
+
+# title -> (agent, kind, LTLMoP's message, the core's sentences)
+EXPECTED: dict[str, tuple[str, str, str, tuple[str, ...]]] = {
+    "System safety unsatisfiable -- single step": (
+        "system",
+        "unsatisfiable",
+        "System initial condition inconsistent with transition relation.",
+        ("Robot starts in deck", "Always porch"),
+    ),
+    "Environment safety unsatisfiable -- single step": (
+        "environment",
+        "unsatisfiable",
+        "Environment transition relation is unsatisfiable.",
+        ("Always person and not person",),
+    ),
+    "Multi-step unsatisfiability": (
+        "system",
+        "unsatisfiable",
+        "System transition relation is unsatisfiable.",
+        (
+            "If you activated drop then do not drop",
+            "If you activated drop then do drop",
+            "If you did not activate drop then do drop",
+        ),
+    ),
+    "System liveness and safety unsatisfiable": (
+        "system",
+        "unsatisfiable",
+        "System highlighted goal(s) inconsistent with transition relation: 0",
+        ("Always not porch", "Infinitely often porch"),
+    ),
+    "Environment liveness and safety unsatisfiable": (
+        "environment",
+        "unsatisfiable",
+        "Environment highlighted goal(s) inconsistent with transition relation: 0",
+        ("Always not person", "Infinitely often person"),
+    ),
+    "System safety unrealizable -- single step": (
+        "system",
+        "unrealizable",
+        "System is unrealizable because the environment can force a safety violation.",
+        # deck is not next to the porch: the sentence alone, with the map, is unrealizable
+        ("If you are sensing person then do porch",),
+    ),
+    "Environment safety unrealizable -- single step": (
+        "environment",
+        "unrealizable",
+        "Environment is unrealizable because the system can force a safety violation.",
+        ("Always not person", "If you were in porch then do  person"),
+    ),
+    "Multi-step unrealizability": (
+        "system",
+        "unrealizable",
+        "System is unrealizable because the environment can force a safety violation.",
+        (
+            "If you are activating drop or you activated drop then stay there",
+            "If you did not activate pick_up then always not porch",
+        ),
+    ),
+    "System liveness unrealizable": (
+        "system",
+        "unrealizable",
+        "System highlighted goal(s) unrealizable: 0",
+        ("Visit porch", "If you are sensing fire then do not porch"),
+    ),
+    "Environment liveness unrealizable": (
+        "environment",
+        "unrealizable",
+        "Environment highlighted goal(s) unrealizable: 0",
+        ("Visit not person", "If you were in deck then do person"),
+    ),
+}
+
+
+def test_every_case_of_the_corpus_file_is_covered() -> None:
+    assert [title for title, _ in cases()] == list(EXPECTED)
+
+
+@pytest.fixture(scope="module")
+def games(tmp_path_factory: pytest.TempPathFactory) -> dict[str, GR1Game]:
+    directory = tmp_path_factory.mktemp("unsynth")
+    return {
+        title: compile_path(str(write_case(directory, f"case{k}", sentences))).game
+        for k, (title, sentences) in enumerate(cases())
+    }
+
+
+@pytest.mark.parametrize("title", list(EXPECTED))
+def test_ltlmop_unsynth_case_is_diagnosed_in_ltlmops_words(
+    title: str, games: dict[str, GR1Game]
+) -> None:
+    agent, kind, message, core = EXPECTED[title]
+    d = diagnose(games[title], semantics="robotics")
+    assert (d.agent, d.kind, d.message) == (agent, kind, message)
+    assert tuple(c.origin.text for c in d.core) == core
+    assert all(c.origin.kind == "sentence" and c.origin.line for c in d.core)
+
+
+def test_unsynth_counter_is_goal_0_unrealizable_as_jtlv_says() -> None:
+    # the corpus README: JTLV debug prints "System highlighted goal(s) unrealizable: 0"
+    game = compile_path(str(UNSYNTH / "unsynth_counter.spec")).game
+    d = diagnose(game, semantics="robotics")
+    assert d.message == "System highlighted goal(s) unrealizable: 0"
+    assert [c.origin.text for c in d.core] == [
+        "Visit porch",
+        "if you are sensing fire then do not living",
+        "if you are sensing person then do not kitchen",
+    ]
+    assert [c.origin.line for c in d.core] == [49, 51, 52]
+
+
+def test_replay_of_the_fire_case_blocks_the_porch(games: dict[str, GR1Game]) -> None:
+    game = games["System liveness unrealizable"]
+    feed: Iterator[str] = iter(["region=p1", "region=p2", "quit"])
+    console = Console(file=io.StringIO(), width=300, color_system=None)
+    assert explain(game, semantics="robotics", console=console, read=lambda _: next(feed)) == 3
+    out = console.file.getvalue()  # type: ignore[attr-defined]
+    assert "Your goal: " in out
+    assert '"Visit porch"' in out
+    assert "Replay ended." in out
+
+
+def test_replay_of_a_deadlock_case_ends_in_checkmate(games: dict[str, GR1Game]) -> None:
+    game = games["System safety unrealizable -- single step"]
+    console = Console(file=io.StringIO(), width=300, color_system=None)
+    assert explain(game, semantics="robotics", console=console, read=lambda _: "quit") == 3
+    out = console.file.getvalue()  # type: ignore[attr-defined]
+    assert out.rstrip().endswith(
+        "Environment: fire=0 person=1 hazardous_item=0\nCheckmate: no possible system moves."
+    )
