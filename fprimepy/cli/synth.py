@@ -12,11 +12,10 @@ Exit codes: 0 realizable, 3 unrealizable, 2 bad input, 1 the strategy failed ver
 from __future__ import annotations
 
 import argparse
-import importlib
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Literal
 
-from fprimepy.errors import InputError, Location, RuntimeFault
+from fprimepy.errors import InputError, Location
 
 if TYPE_CHECKING:
     from fprimepy.logic import GR1Game
@@ -58,50 +57,35 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.set_defaults(func=run)
 
 
-def _optional(module: str, name: str) -> Any | None:
-    """``module.name``, imported when first needed (keeps ``fprimepy --help`` fast), or None."""
-    try:
-        return getattr(importlib.import_module(module), name)
-    except (ImportError, AttributeError):
-        return None
-
-
-def _late(module: str, name: str) -> Any:
-    """``module.name``, imported when first needed.
-
-    Raises:
-        RuntimeFault: if this installation lacks it.
-    """
-    found = _optional(module, name)
-    if found is None:
-        raise RuntimeFault(f"{module}.{name} is not available in this installation")
-    return found
-
-
 def _load_game(args: argparse.Namespace, spec: str | None) -> GR1Game:
-    if args.slugsin:
-        from fprimepy.synth import read_slugsin
+    from fprimepy.synth import read_game_json, read_slugsin
 
+    if args.slugsin:
         return read_slugsin(args.slugsin)
     if args.json:
-        from fprimepy.synth import read_game_json
-
         return read_game_json(args.json)
     if spec is None:
         raise InputError("synth: give a SPEC file, --slugsin FILE or --json FILE")
-    if not Path(spec).is_file():
-        raise InputError(f"no such file: {spec}", Location(spec))
-    game: GR1Game = _late("fprimepy.spec", "compile_path")(spec).game
-    return game
+    path = Path(spec)
+    if not path.is_file():
+        raise InputError("no such specification file", Location(spec))
+    if path.suffix.lower() == ".slugsin":
+        return read_slugsin(path)
+    if path.suffix.lower() == ".json":
+        return read_game_json(path)
+    from fprimepy.spec import compile_path
+
+    return compile_path(spec).game
 
 
-def _format_of(args: argparse.Namespace) -> str:
-    if args.format:
-        return str(args.format)
-    if args.output:
-        suffix = Path(args.output).suffix.lstrip(".").lower()
-        if suffix in _FORMATS:
-            return suffix
+def _format_of(args: argparse.Namespace) -> Literal["aut", "json", "dot"]:
+    chosen = args.format
+    if not chosen and args.output:
+        chosen = Path(args.output).suffix.lstrip(".").lower()
+    if chosen == "json":
+        return "json"
+    if chosen in ("dot", "gv"):
+        return "dot"
     return "aut"
 
 
@@ -122,8 +106,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("synth: give either SPEC or --slugsin/--json, not both")
     game = _load_game(args, positional[0] if positional else None)
     if explain:
-        _late("fprimepy.synth.diagnosis", "explain")(game, semantics=args.semantics)
-        return EXIT_OK
+        from fprimepy.synth.diagnosis import explain as explain_game
+
+        return explain_game(game, semantics=args.semantics, backend=args.backend)
     solution = solve(
         game,
         semantics=args.semantics,
@@ -133,9 +118,9 @@ def run(args: argparse.Namespace) -> int:
     )
     console.print(solution)
     if not solution.realizable:
-        diagnose = _optional("fprimepy.synth.diagnosis", "diagnose")
-        if diagnose is not None:
-            console.print(diagnose(game, semantics=args.semantics))
+        from fprimepy.synth.diagnosis import diagnose
+
+        console.print(diagnose(game, semantics=args.semantics, backend=args.backend))
         return EXIT_UNREALIZABLE
     if args.symbolic:
         solution.dump_strategy(args.symbolic)
@@ -148,16 +133,15 @@ def run(args: argparse.Namespace) -> int:
         f"({solution.stats.strategy_s:.3f} s)"
     )
     if not args.no_verify:
-        verify = _optional("fprimepy.verify", "verify")
-        if verify is None:
-            console.print("verification skipped: fprimepy.verify is not available")
-        else:
-            report = verify(game, automaton, semantics=args.semantics)
-            console.print(report)
-            if not report.ok:
-                return EXIT_FAILURE
+        from fprimepy.verify import verify
+
+        report = verify(game, automaton, semantics=args.semantics)
+        console.print(report)
+        if not report.ok:
+            return EXIT_FAILURE
     if args.output:
-        write_automaton = _late("fprimepy.synth.formats", "write_automaton")
+        from fprimepy.synth.formats import write_automaton
+
         write_automaton(automaton, args.output, format=_format_of(args))
         console.print(f"strategy written to {args.output}")
     return EXIT_OK

@@ -127,7 +127,8 @@ class RegionMap:
         )
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
-        table = Table(title=f"map {self.source or ''}".strip())
+        title = f"{len(self.regions)} regions" + (f" of {self.source}" if self.source else "")
+        table = Table(title=title)
         table.add_column("region")
         table.add_column("kind")
         table.add_column("area", justify="right")

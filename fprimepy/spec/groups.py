@@ -56,14 +56,22 @@ class GroupTable:
 
     groups: dict[str, tuple[ast.Expr, ...]] = field(default_factory=dict)
     correspond: dict[str, set[str]] = field(default_factory=dict)
+    aliases: set[str] = field(default_factory=set)
+
+    def names(self) -> list[str]:
+        """The group names as defined (the singular aliases left out)."""
+        return [g for g in self.groups if g not in self.aliases]
 
     def define(self, sentence: ast.GroupDef) -> None:
         members = tuple(
             m for m in sentence.members if not (isinstance(m, ast.Name) and m.name == "empty")
         )
         self.groups[sentence.name] = members
-        if sentence.name.endswith("s") and len(sentence.name) > 1:
-            self.groups.setdefault(sentence.name[:-1], members)
+        self.aliases.discard(sentence.name)
+        singular = sentence.name[:-1]
+        if sentence.name.endswith("s") and singular and singular not in self.groups:
+            self.groups[singular] = members
+            self.aliases.add(singular)
 
     def relate(self, sentence: ast.Correspondence) -> None:
         for a, b in zip(sentence.left, sentence.right, strict=False):
@@ -74,7 +82,7 @@ class GroupTable:
         self, group: str, pos: ast.Pos, file: str | None, source: str
     ) -> tuple[ast.Expr, ...]:
         if group not in self.groups:
-            close = difflib.get_close_matches(group, list(self.groups), n=1)
+            close = difflib.get_close_matches(group, self.names(), n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise InputError(
                 f"no group named {group!r} is defined before this line "

@@ -108,7 +108,7 @@ class SentenceLowering:
 
     def _unknown(self, node: ast.Name, region_context: bool) -> InputError:
         v = self.vocabulary
-        known = [*v.sensors, *v.robot, *self.internal, *self.groups.groups]
+        known = [*v.sensors, *v.robot, *self.internal, *self.groups.names()]
         regions = list(v.regions.names) if v.regions is not None else []
         candidates = regions if region_context else known + regions
         close = difflib.get_close_matches(node.name, candidates, n=1) or difflib.get_close_matches(
@@ -121,6 +121,8 @@ class SentenceLowering:
                 return self._error(
                     f"region {node.name!r}: this project has no map, so it has no regions", node.pos
                 )
+            if not close and len(regions) <= 12:
+                hint = f" (its regions: {', '.join(regions)})"
             return self._error(f"region {node.name!r} is not in {where}{hint}", node.pos)
         return self._error(f"unknown proposition {node.name!r}{hint}", node.pos)
 
@@ -226,9 +228,12 @@ class SentenceLowering:
                     )
                 case ast.Near() | ast.Between():
                     return self._locative(node, prime)
-                case ast.Tensed(tense, _kind, negated, body):
+                case ast.Tensed(tense, kind, negated, body):
                     inner = self._tense(tense, prime, env_safety, liveness, body)
-                    formula = go(body, inner)
+                    formula = self.expr(
+                        body, inner, env_safety=env_safety, region=kind == "region",
+                        liveness=liveness,
+                    )
                     return Not(formula) if negated else formula
                 case ast.Edge(kind, prop):
                     return self._edge(node, kind, prop, env_safety, liveness)

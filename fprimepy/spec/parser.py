@@ -279,13 +279,25 @@ def _expected(exc: lark.exceptions.UnexpectedInput) -> str:
     return "; expected " + ", ".join(words)
 
 
+_SPECIAL = {
+    "NAME": "a name",
+    "NUMBER": "a number",
+    "PHRASE": "a phrase such as 'you are in'",
+    "EDGE": "'start of'",
+    "_END": "'.'",
+}
+
+
 def _terminal_word(name: str) -> str:
-    special = {"NAME": "a name", "NUMBER": "a number", "PHRASE": "a phrase such as 'you are in'"}
-    if name in special:
-        return special[name]
-    if name == "EDGE":
-        return "'start of' / 'end of'"
-    return repr(name.lower().strip("_"))
+    if name in _SPECIAL:
+        return _SPECIAL[name]
+    try:
+        pattern = _parser().get_terminal(name).pattern
+    except KeyError:
+        return name.lower()
+    if pattern.type == "str":
+        return repr(pattern.value)
+    return name.lower()
 
 
 def parse_sentence(text: str, line: int = 1, file: str | None = None) -> ast.Sentence:

@@ -123,21 +123,12 @@ class SymbolicGame:
     def bdd(self) -> Bdd:
         return self.backend.bdd
 
-    @property
-    def env_primed(self) -> tuple[str, ...]:
-        return tuple(prime_name(v) for v in self.env_vars)
-
-    @property
-    def sys_primed(self) -> tuple[str, ...]:
-        return tuple(prime_name(v) for v in self.sys_vars)
-
-    @property
-    def unprimed(self) -> tuple[str, ...]:
-        return (*self.env_vars, *self.sys_vars)
-
-    @property
-    def primed(self) -> tuple[str, ...]:
-        return (*self.env_primed, *self.sys_primed)
+    def __post_init__(self) -> None:
+        # the quantified variable lists are read on every cpre: computed once
+        self.env_primed: tuple[str, ...] = tuple(prime_name(v) for v in self.env_vars)
+        self.sys_primed: tuple[str, ...] = tuple(prime_name(v) for v in self.sys_vars)
+        self.unprimed: tuple[str, ...] = (*self.env_vars, *self.sys_vars)
+        self.primed: tuple[str, ...] = (*self.env_primed, *self.sys_primed)
 
     def prime(self, u: Node) -> Node:
         """``u`` over ``x, y`` moved to ``x', y'`` (``u`` must not mention primed variables)."""

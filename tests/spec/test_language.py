@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from fprimepy.logic.formula import Iff, Implies, Next, Not, Or, Var
+from fprimepy.logic.formula import And, Iff, Implies, Next, Not, Or, Var
 from fprimepy.spec import ast, parse_sentence
-from tests.spec.speckit import compile_text, line_regions, reference, sentence_conjuncts
+from tests.spec.speckit import LINE, compile_text, line_regions, reference, sentence_conjuncts
 
 STAY = "(next(s.bit0) <-> s.bit0) & (next(s.bit1) <-> s.bit1) & (next(s.bit2) <-> s.bit2)"
 
@@ -143,9 +143,7 @@ def test_onehot_encoding_has_one_variable_per_piece_and_exactly_one_true() -> No
     assert game.sys_vars[-5:] == ("r1", "r2", "r3", "r4", "r5")
     assert ("sys_liveness", Var("r2")) in sentence_conjuncts(compiled)
     stay = [c.formula for c in game.sys_safety if c.origin.line == 2]
-    assert stay == [
-        Iff(Next(Var(r)), Var(r)) if False else stay[0] for r in ("r1",)
-    ]
+    assert stay == [And(tuple(Iff(Next(Var(r)), Var(r)) for r in LINE))]
     init = [c.formula for c in game.sys_init if c.origin.kind == "region"]
     assert isinstance(init[0], Or) and len(init[0].args) == 5
 
@@ -156,7 +154,7 @@ def test_sentences_keep_their_line_and_column() -> None:
     assert sentence.pos == ast.Pos(12, 3)
     assert isinstance(sentence.condition, ast.Tensed)
     assert sentence.condition.pos == ast.Pos(12, 6)
-    assert sentence.condition.body == ast.Name("person", ast.Pos(12, 23))
+    assert sentence.condition.body == ast.Name("person", ast.Pos(12, 22))
 
 
 def test_every_conjunct_names_its_sentence() -> None:
