@@ -3,7 +3,7 @@
 ::
 
     fprimepy map show MAP [-o map.png] [--route FROM TO] [--no-decompose]
-    fprimepy map decompose MAP [-o OUT.yaml|OUT.json] [--no-convexify] [--no-decompose]
+    fprimepy map decompose MAP [-o OUT.yaml|OUT.json|OUT.regions] [--no-convexify] [--no-decompose]
 
 MAP is an LTLMoP ``.regions`` file or a native ``.yaml``/``.geojson`` map.
 """
@@ -38,7 +38,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     decompose = verbs.add_parser("decompose", help="print the pieces; write the decomposition")
     decompose.add_argument("map", metavar="MAP", help="a .regions, .yaml or .geojson map")
     decompose.add_argument(
-        "-o", "--output", metavar="OUT", help="write pieces, mapping and adjacency (.yaml/.json)"
+        "-o",
+        "--output",
+        metavar="OUT",
+        help="write pieces, mapping and adjacency (.yaml/.json), or an LTLMoP .regions map",
     )
     decompose.add_argument("--no-convexify", action="store_true", help="keep concave pieces whole")
     decompose.add_argument(

@@ -313,7 +313,7 @@ class Component:
                     param.value, param.valid = value, ParamValid.VALID
         self.parameters_loaded()
 
-    async def _start(self, started: asyncio.Future[None]) -> None:
+    async def _run_lifecycle(self, started: asyncio.Future[None]) -> None:
         """Run the component: on_start, then (active) the message loop until stopped and drained."""
         _current.set(self)
         self._started = True

@@ -18,6 +18,7 @@ Rectilinear maps thus split into rectangles, as LTLMoP's MP5 does for them.
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Sequence
 
@@ -25,6 +26,7 @@ import shapely
 from shapely.geometry import LineString, Polygon
 from shapely.geometry.polygon import orient
 from shapely.ops import split
+from shapely.strtree import STRtree
 
 __all__ = ("convex_parts", "is_convex")
 
@@ -208,28 +210,48 @@ def _triangles(polygon: Polygon) -> list[Polygon]:
 
 
 def _shared_length(a: Polygon, b: Polygon, snap: float) -> float:
-    if a.distance(b) > snap:
-        return 0.0
     return float(a.boundary.intersection(b.boundary.buffer(snap)).length)
 
 
 def _merge(parts: list[Polygon], snap: float) -> list[Polygon]:
-    parts = list(parts)
-    while True:
-        best: tuple[float, int, int, Polygon] | None = None
-        for i in range(len(parts)):
-            for j in range(i + 1, len(parts)):
-                shared = _shared_length(parts[i], parts[j], snap)
-                if shared <= 4 * snap or (best is not None and shared <= best[0]):
-                    continue
-                union = shapely.union_all([parts[i], parts[j]])
-                if isinstance(union, Polygon) and is_convex(union):
-                    best = (shared, i, j, union)
-        if best is None:
-            return parts
-        _, i, j, union = best
-        parts[i] = Polygon(_ring(union))
-        del parts[j]
+    """Merge adjacent parts whose union is convex, longest shared boundary first.
+
+    Candidate pairs come from a spatial index and live in a heap; a merged part gets a new id and
+    its pairs with the neighbours of both halves are pushed, so each merge costs its degree.
+    """
+    alive: dict[int, Polygon] = dict(enumerate(parts))
+    neighbours: dict[int, set[int]] = {k: set() for k in alive}
+    heap: list[tuple[float, int, int]] = []
+
+    def push(i: int, j: int) -> None:
+        shared = _shared_length(alive[i], alive[j], snap)
+        if shared > 4 * snap:
+            neighbours[i].add(j)
+            neighbours[j].add(i)
+            heapq.heappush(heap, (-shared, min(i, j), max(i, j)))
+
+    tree = STRtree(parts)
+    left, right = tree.query([p.buffer(snap) for p in parts], predicate="intersects")
+    for i, j in zip(left.tolist(), right.tolist(), strict=True):
+        if i < j:
+            push(i, j)
+    next_id = len(parts)
+    while heap:
+        _, i, j = heapq.heappop(heap)
+        if i not in alive or j not in alive:
+            continue
+        union = shapely.union_all([alive[i], alive[j]])
+        if not (isinstance(union, Polygon) and is_convex(union)):
+            continue
+        k, next_id = next_id, next_id + 1
+        alive[k] = Polygon(_ring(union))
+        around = (neighbours.pop(i) | neighbours.pop(j)) - {i, j}
+        del alive[i], alive[j]
+        neighbours[k] = set()
+        for n in around:
+            neighbours[n] -= {i, j}
+            push(k, n)
+    return [alive[k] for k in sorted(alive)]
 
 
 def convex_parts(polygon: Polygon, *, snap: float | None = None) -> list[Polygon]:

@@ -11,11 +11,12 @@ from typing import Any
 import yaml
 
 from fprimepy.errors import InputError, Location
+from fprimepy.maps.ltlmop_writer import regions_text
 from fprimepy.maps.types import Decomposition
 
 __all__ = ("DECOMPOSITION_SUFFIXES", "decomposition_to_dict", "write_decomposition")
 
-DECOMPOSITION_SUFFIXES = (".yaml", ".yml", ".json")
+DECOMPOSITION_SUFFIXES = (".yaml", ".yml", ".json", ".regions")
 
 
 def _round(value: float) -> float:
@@ -71,12 +72,19 @@ def check_output(path: str | os.PathLike[str]) -> Path:
 
 
 def write_decomposition(decomposition: Decomposition, path: str | os.PathLike[str]) -> Path:
-    """Write the decomposition to ``path`` (.yaml, .yml or .json), atomically."""
+    """Write the decomposition to ``path``, atomically.
+
+    ``.yaml``/``.yml``/``.json`` get :func:`decomposition_to_dict`; ``.regions`` gets LTLMoP's
+    decomposed map (pieces and Transitions) for LTLMoP's own tools.
+    """
     target = check_output(path)
-    data = decomposition_to_dict(decomposition)
-    if target.suffix.lower() == ".json":
-        text = json.dumps(data, indent=2) + "\n"
+    suffix = target.suffix.lower()
+    if suffix == ".regions":
+        text = regions_text(decomposition)
+    elif suffix == ".json":
+        text = json.dumps(decomposition_to_dict(decomposition), indent=2) + "\n"
     else:
+        data = decomposition_to_dict(decomposition)
         text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
     handle, temporary = tempfile.mkstemp(suffix=target.suffix, dir=target.parent or ".")
     try:

@@ -147,9 +147,17 @@ def parse_regions(text: str, file: str) -> RegionMap:
     lines = sections.get("Regions", [])
     if not lines:
         raise InputError("no Regions section", Location(file))
-    try:
-        raws = _json_regions(lines, file)
-    except json.JSONDecodeError:
+    if lines[0].text.lstrip().startswith("["):
+        try:
+            raws = _json_regions(lines, file)
+        except json.JSONDecodeError as exc:
+            line = lines[min(exc.lineno, len(lines)) - 1]
+            raise InputError(
+                f"Regions is not valid JSON: {exc.msg}",
+                Location(file, line.number),
+                source_line=line.text,
+            ) from None
+    else:
         raws = _legacy_regions(lines, file)
     names = [raw.name for raw in raws]
     obstacles = set()

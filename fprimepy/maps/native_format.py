@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import difflib
 import json
+import re
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +34,7 @@ from fprimepy.maps.types import Color, Region, RegionMap
 __all__ = ("parse_geojson", "parse_yaml", "read_geojson", "read_yaml")
 
 XY = tuple[float, float]
+_NAME = re.compile(r"[A-Za-z_]\w*")
 _TOP_KEYS = ("boundary", "description", "name", "regions", "units")
 _REGION_KEYS = ("color", "holes", "name", "obstacle", "points")
 _DEFAULT_COLORS: tuple[Color, ...] = (
@@ -152,6 +154,11 @@ def _yaml_region(doc: _Yaml, node: yaml.Node, index: int, is_boundary: bool) -> 
         if "name" not in fields:
             raise doc.error(f"{what} has no name", node)
         name = str(doc.scalar(fields["name"], "a region name"))
+        if not _NAME.fullmatch(name):
+            raise doc.error(
+                f"region name '{name}' must be a letter or '_' followed by letters, digits, '_'",
+                fields["name"],
+            )
         what = f"region '{name}'"
     if "points" not in fields:
         raise doc.error(f"{what} has no points", node)

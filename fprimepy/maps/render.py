@@ -13,7 +13,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path as MplPath
 from shapely.geometry import Polygon
+from shapely.ops import unary_union
 
+from fprimepy.errors import InputError, Location
 from fprimepy.maps.types import Color, Decomposition, RegionMap
 
 __all__ = ("render_map",)
@@ -136,11 +138,12 @@ def render_map(
         decomposition = decompose(region_map)
     for name in route:
         decomposition.piece(name)
-    minx, miny, maxx, maxy = (
-        region_map.boundary.polygon.bounds
-        if region_map.boundary is not None
-        else decomposition.pieces[0].polygon.bounds
-    )
+    shapes = [r.polygon for r in region_map.regions]
+    if region_map.boundary is not None:
+        shapes.append(region_map.boundary.polygon)
+    if not shapes:
+        raise InputError("the map has no regions to draw", Location(region_map.source))
+    minx, miny, maxx, maxy = unary_union(shapes).bounds
     aspect = (maxy - miny) / max(maxx - minx, 1e-9)
     width = 14.0
     figure = Figure(figsize=(width, max(3.5, min(12.0, width / 2 * aspect + 1.2))), dpi=110)

@@ -73,6 +73,11 @@ class RegionMap:
     def __post_init__(self) -> None:
         seen: set[str] = set()
         for region in self.regions:
+            if region.name == OTHERS:
+                raise InputError(
+                    f"'{OTHERS}' is reserved for the free space; rename the region",
+                    Location(self.source, region.line),
+                )
             if region.name in seen:
                 raise InputError(
                     f"duplicate region name '{region.name}'", Location(self.source, region.line)

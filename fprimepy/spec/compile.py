@@ -9,142 +9,23 @@ next state (``Origin(kind="region")``; for one-hot: exactly one region).
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Iterable
-from dataclasses import dataclass
 from typing import Any
 
-from rich.console import Console, ConsoleOptions, RenderResult
-from rich.table import Table
-
 from fprimepy.errors import InputError, Location
-from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var, variables
+from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, variables
 from fprimepy.logic.game import PARTS, Conjunct, GR1Game, Origin, Part
 from fprimepy.spec import ast
+from fprimepy.spec.compiled import CompiledSpec, SentenceInfo
 from fprimepy.spec.formulas import push_next
 from fprimepy.spec.groups import expand_sentences, walk
-from fprimepy.spec.infix import TemporalKind, parse_ltl
-from fprimepy.spec.lowering import SentenceLowering, Vocabulary, locative_key
+from fprimepy.spec.lowering import SentenceLowering, Vocabulary
+from fprimepy.spec.ltl_lowering import lower_gr1, lower_raw_ltl
+from fprimepy.spec.map_regions import decompose_project, locatives
 from fprimepy.spec.parser import parse_sentence, sentence_lines
 from fprimepy.spec.project import Project, load_project
-from fprimepy.spec.regions import Regions, make_encoding
+from fprimepy.spec.regions import Regions
 
 __all__ = ("CompiledSpec", "SentenceInfo", "compile_path", "compile_project", "lower_project")
-
-
-@dataclass(frozen=True)
-class SentenceInfo:
-    """One line of the specification and the conjuncts it became."""
-
-    file: str | None
-    line: int
-    text: str
-    kind: str
-    conjuncts: tuple[tuple[Part, Formula], ...]
-
-
-@dataclass(frozen=True)
-class CompiledSpec:
-    """The GR(1) game of a project, with the decomposition and the sentence table."""
-
-    game: GR1Game
-    project: Project
-    decomposition: Any | None = None
-    sentences: tuple[SentenceInfo, ...] = ()
-    warnings: tuple[str, ...] = ()
-    internal: tuple[str, ...] = ()
-
-    def sentence_at(self, line: int) -> SentenceInfo | None:
-        return next((s for s in self.sentences if s.line == line), None)
-
-    def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
-        game = self.game
-        props = Table(title=f"{self.project.name}: propositions", show_edge=False)
-        props.add_column("kind")
-        props.add_column("names")
-        props.add_row("sensors", ", ".join(self.project.sensors) or "-")
-        props.add_row(
-            "actions",
-            ", ".join(f"{a.name} ({a.kind})" for a in self.project.actions) or "-",
-        )
-        props.add_row("customs", ", ".join(self.project.customs) or "-")
-        if self.internal:
-            props.add_row("memories", ", ".join(self.internal))
-        enc = game.region_encoding
-        if enc is not None:
-            props.add_row("regions", ", ".join(self._region_names()) or "-")
-            props.add_row("pieces", ", ".join(enc.regions))
-            props.add_row(f"encoding ({enc.scheme})", ", ".join(enc.bits) or "-")
-        yield props
-        parts = Table(title="conjuncts per part", show_edge=False)
-        parts.add_column("part")
-        parts.add_column("sentences", justify="right")
-        parts.add_column("generated", justify="right")
-        for p in PARTS:
-            user = sum(1 for c in game.part(p) if c.origin.kind == "sentence")
-            parts.add_row(p, str(user), str(len(game.part(p)) - user))
-        yield parts
-        yield from self.warnings
-
-    def _region_names(self) -> list[str]:
-        if self.decomposition is None:
-            return []
-        return [r for r in self.decomposition.mapping if r != "others" and "$" not in r]
-
-
-# ----------------------------------------------------------------------------- the map
-
-
-def _maps() -> Any:
-    return importlib.import_module("fprimepy.maps")
-
-
-def _locatives(nodes: Iterable[Any]) -> list[ast.Near | ast.Between]:
-    found: dict[str, ast.Near | ast.Between] = {}
-    for node in nodes:
-        if isinstance(node, ast.Near | ast.Between):
-            found.setdefault(locative_key(node), node)
-    return list(found.values())
-
-
-def _decompose(project: Project, locatives: list[ast.Near | ast.Between]) -> tuple[Any, Regions]:
-    maps = _maps()
-    assert project.map_path is not None
-    region_map = maps.load_map(project.map_path)
-    if locatives:
-        if not project.options.decompose:
-            first = locatives[0]
-            raise InputError(
-                "locative phrases (near, within, between) need 'decompose: true'",
-                Location(project.source.file, first.pos.line, first.pos.column),
-                source_line=project.source.line(first.pos.line),
-            )
-        added = []
-        for node in locatives:
-            try:
-                if isinstance(node, ast.Between):
-                    added.append(maps.between(region_map, node.first, node.second))
-                elif node.distance is None:
-                    added.append(maps.near(region_map, node.region))
-                else:
-                    added.append(maps.within(region_map, node.region, node.distance))
-            except InputError as exc:
-                raise InputError(
-                    exc.message,
-                    Location(project.source.file, node.pos.line, node.pos.column),
-                    source_line=project.source.line(node.pos.line),
-                ) from None
-        region_map = region_map.with_regions(*added)
-    if project.options.decompose:
-        decomposition = maps.decompose(region_map, convexify=project.options.convexify)
-    else:
-        decomposition = maps.as_pieces(region_map)
-    pieces = [p.name for p in decomposition.pieces]
-    graph = decomposition.adjacency
-    adjacency = {p: frozenset(graph.neighbors(p)) if p in graph else frozenset() for p in pieces}
-    mapping = {k: tuple(v) for k, v in decomposition.mapping.items()}
-    regions = Regions(make_encoding(pieces, project.options.region_encoding), mapping, adjacency)
-    return decomposition, regions
 
 
 # ----------------------------------------------------------------------------- lowering
@@ -173,104 +54,6 @@ def _structured(
         for s in parsed
     ]
     return infos, lowering
-
-
-def _resolver(vocabulary: Vocabulary) -> Any:
-    regions = vocabulary.regions
-
-    def resolve(name: str, column: int) -> Formula:
-        bare = name[2:] if name[:2] in ("e.", "s.") else name
-        if bare in vocabulary.sensors or bare in vocabulary.robot:
-            return Var(bare)
-        if regions is not None and bare in regions.mapping and bare != "others":
-            return regions.region(bare)
-        if regions is not None and bare == "STAY_THERE":
-            return regions.stay()
-        if regions is not None and bare.startswith("bit") and bare in regions.encoding.bits:
-            return Var(bare)
-        import difflib
-
-        known = [*vocabulary.sensors, *vocabulary.robot, *(regions.names if regions else ())]
-        close = difflib.get_close_matches(bare, known, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise InputError(f"unknown proposition {bare!r}{hint}")
-
-    return resolve
-
-
-_KIND_TO_PART: dict[tuple[str, TemporalKind], Part] = {
-    ("env", "init"): "env_init",
-    ("env", "safety"): "env_safety",
-    ("env", "liveness"): "env_liveness",
-    ("sys", "init"): "sys_init",
-    ("sys", "safety"): "sys_safety",
-    ("sys", "liveness"): "sys_liveness",
-}
-
-
-def _raw_ltl(project: Project, vocabulary: Vocabulary) -> list[SentenceInfo]:
-    """LTLMoP's ``parser: ltl``: assumptions above a line of dashes, guarantees below."""
-    file = project.source.file
-    resolve = _resolver(vocabulary)
-    side = "env"
-    infos = []
-    lines = [(n, t) for n, t in project.source.lines if t.strip() and not t.strip().startswith("#")]
-    if not any(set(t.strip()) == {"-"} for _, t in lines):
-        side = "sys"
-    for number, text in lines:
-        stripped = text.strip()
-        if set(stripped) == {"-"}:
-            side = "sys"
-            continue
-        column = len(text) - len(text.lstrip()) + 1
-        body = stripped.rstrip("&").rstrip()
-        conjuncts = parse_ltl(
-            body, file=file, line=number, column=column, resolve=resolve, source_line=text
-        )
-        infos.append(
-            SentenceInfo(
-                file,
-                number,
-                stripped,
-                "ltl",
-                tuple((_KIND_TO_PART[(side, kind)], f) for kind, f in conjuncts),
-            )
-        )
-    return infos
-
-
-def _gr1(project: Project, vocabulary: Vocabulary) -> list[SentenceInfo]:
-    assert project.gr1 is not None
-    file = project.file
-    resolve = _resolver(vocabulary)
-    raw_lines = project.path.read_text(encoding="utf-8").splitlines() if project.path else []
-    infos = []
-    for key, items in project.gr1.items():
-        part: Part = key  # type: ignore[assignment]
-        kind = key.split("_")[1]
-        expected: TemporalKind = "init" if kind == "init" else kind  # type: ignore[assignment]
-        for text, line, column in items:
-            source = raw_lines[line - 1] if 0 < line <= len(raw_lines) else text
-            conjuncts = parse_ltl(
-                text,
-                file=file,
-                line=line,
-                column=column,
-                resolve=resolve,
-                source_line=source,
-                default=expected,
-            )
-            for k, _ in conjuncts:
-                if k != expected:
-                    raise InputError(
-                        f"a {k} formula cannot be in {key}",
-                        Location(file, line, column),
-                        source_line=source,
-                    )
-            infos.append(
-                SentenceInfo(file, line, text, "gr1", tuple((part, f) for _, f in conjuncts))
-            )
-    return infos
 
 
 # ----------------------------------------------------------------------------- checks
@@ -327,8 +110,20 @@ def compile_project(project: Project) -> CompiledSpec:
     decomposition: Any | None = None
     regions: Regions | None = None
     if project.map_path is not None:
-        decomposition, regions = _decompose(project, _locatives(walk(tuple(parsed))))
+        decomposition, regions = decompose_project(project, locatives(walk(tuple(parsed))))
     return lower_project(project, regions, decomposition, parsed)
+
+
+def _shown(project: Project) -> str | None:
+    """The map file as the project names it (relative to the project's folder)."""
+    if project.map_path is None:
+        return None
+    if project.path is not None:
+        try:
+            return str(project.map_path.relative_to(project.path.parent))
+        except ValueError:
+            return str(project.map_path)
+    return str(project.map_path)
 
 
 def _parse(project: Project) -> list[ast.Sentence]:
@@ -357,7 +152,7 @@ def lower_project(
         actions=project.action_names,
         customs=project.customs,
         regions=regions,
-        map_file=str(project.map_path) if project.map_path else None,
+        map_file=_shown(project),
     )
     warnings: list[str] = []
     internal: list[str] = []
@@ -366,9 +161,9 @@ def lower_project(
         warnings.extend(lowering.warnings)
         internal = list(lowering.internal)
     elif parser == "ltl":
-        infos = _raw_ltl(project, vocabulary)
+        infos = lower_raw_ltl(project, vocabulary)
     else:
-        infos = _gr1(project, vocabulary)
+        infos = lower_gr1(project, vocabulary)
 
     env_vars = set(project.sensors)
     parts: dict[Part, list[Conjunct]] = {p: [] for p in PARTS}
@@ -411,6 +206,7 @@ def lower_project(
         sentences=tuple(infos),
         warnings=tuple(warnings),
         internal=tuple(internal),
+        regions=regions,
     )
 
 

@@ -72,7 +72,7 @@ def game_to_smv(game: GR1Game) -> str:
 
 def _side(game: GR1Game, parts: tuple[Part, Part, Part], env: frozenset[str]) -> list[str]:
     init, safety, liveness = parts
-    items = [infix_jtlv(c.formula, env) for c in game.part(init)] or ["TRUE"]
+    items = [f"({infix_jtlv(c.formula, env)})" for c in game.part(init)] or ["TRUE"]
     items += [f"[]({infix_jtlv(c.formula, env)})" for c in game.part(safety)] or ["[](TRUE)"]
     items += [f"[]<>({infix_jtlv(c.formula, env)})" for c in game.part(liveness)] or ["[]<>(TRUE)"]
     return items

@@ -231,7 +231,10 @@ class SentenceLowering:
                 case ast.Tensed(tense, kind, negated, body):
                     inner = self._tense(tense, prime, env_safety, liveness, body)
                     formula = self.expr(
-                        body, inner, env_safety=env_safety, region=kind == "region",
+                        body,
+                        inner,
+                        env_safety=env_safety,
+                        region=kind == "region",
                         liveness=liveness,
                     )
                     return Not(formula) if negated else formula

@@ -110,13 +110,18 @@ class Solution:
         return self._strategy
 
     def strategy(
-        self, *, max_states: int | None = None, prefer: Preference = "progress"
+        self,
+        *,
+        max_states: int | None = None,
+        max_seconds: float | None = None,
+        prefer: Preference = "progress",
     ) -> Automaton:
         """The explicit strategy automaton (memoised; ``prefer``: see :func:`enumerate_automaton`).
 
         Raises:
             Unrealizable: if the game is unrealizable.
-            OverflowError: if it would have more than ``max_states`` states.
+            OverflowError: if it would have more than ``max_states`` states or take more than
+                ``max_seconds`` to enumerate.
         """
         if prefer not in self._automata:
             symbolic = self.symbolic_strategy()
@@ -125,7 +130,11 @@ class Solution:
             # deterministic and no sifting runs between the many small restrictions
             self.symbolic.backend.set_reordering(False)
             self._automata[prefer] = enumerate_automaton(
-                symbolic, self.semantics, max_states=max_states, prefer=prefer
+                symbolic,
+                self.semantics,
+                max_states=max_states,
+                max_seconds=max_seconds,
+                prefer=prefer,
             )
             self.stats.strategy_s += time.perf_counter() - start
         return self._automata[prefer]

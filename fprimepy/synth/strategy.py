@@ -18,6 +18,7 @@ breadth-first from the initial states, choosing ONE system move per state and en
 from __future__ import annotations
 
 import json
+import time
 from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -140,6 +141,7 @@ def enumerate_automaton(
     semantics: Semantics = "standard",
     *,
     max_states: int | None = None,
+    max_seconds: float | None = None,
     prefer: Preference = "progress",
 ) -> Automaton:
     """The explicit automaton of ``strategy``, breadth-first from the initial states.
@@ -154,8 +156,10 @@ def enumerate_automaton(
     "reuse"; GenBuf 5 13,742 vs 8,503.
 
     Raises:
-        OverflowError: when the automaton would exceed ``max_states`` states.
+        OverflowError: when the automaton would exceed ``max_states`` states or the enumeration
+            would take more than ``max_seconds``.
     """
+    deadline = None if max_seconds is None else time.perf_counter() + max_seconds
     g = strategy.game
     bdd = g.bdd
     n_goals = len(strategy.moves)
@@ -228,6 +232,11 @@ def enumerate_automaton(
 
     initial = [state_id(x, y, 0) for x, y in _initial_states(g, strategy.z, semantics)]
     while queue:
+        if deadline is not None and time.perf_counter() > deadline:
+            raise OverflowError(
+                f"the explicit strategy takes more than {max_seconds:g} s to enumerate "
+                f"({len(values)} states so far)"
+            )
         sid = queue.popleft()
         x, y, rank = values[sid]
         here = x | y

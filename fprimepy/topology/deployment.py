@@ -175,7 +175,7 @@ class Deployment:
                     raise StartError(f"{component.name} failed to start: {exc}") from exc
             else:
                 try:
-                    await component._start(started)
+                    await component._run_lifecycle(started)
                 except Exception as exc:
                     raise StartError(
                         f"{component.name} failed to start: {type(exc).__name__}: {exc}"
@@ -188,7 +188,7 @@ class Deployment:
 
     async def _guard_start(self, component: Component, started: asyncio.Future[None]) -> None:
         try:
-            await component._start(started)
+            await component._run_lifecycle(started)
         except Exception as exc:
             if not started.done():
                 raise StartError(

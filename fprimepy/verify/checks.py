@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import partial
 from typing import Literal
 
 import networkx as nx
@@ -24,8 +25,13 @@ import networkx as nx
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import Conjunct, GR1Game
 from fprimepy.logic.types import StateId, VarName
-from fprimepy.verify.coverage import Missing, missing_valuations
-from fprimepy.verify.evaluator import Evaluator, compile_formula, mentioned
+from fprimepy.verify.coverage import Missing, admitted, missing_among, missing_valuations
+from fprimepy.verify.evaluator import (
+    Evaluator,
+    compile_conjunction,
+    compile_formula,
+    mentioned,
+)
 from fprimepy.verify.report import Problem, VerificationReport, format_valuation
 
 __all__ = ("DEFAULT_LIMIT", "Semantics", "verify")
@@ -46,6 +52,7 @@ class _Part:
     evaluators: tuple[Evaluator, ...]
     current: frozenset[VarName]
     nxt: frozenset[VarName]
+    whole: Evaluator
 
     @staticmethod
     def of(conjuncts: tuple[Conjunct, ...]) -> _Part:
@@ -60,15 +67,17 @@ class _Part:
             tuple(compile_formula(c.formula) for c in conjuncts),
             frozenset(cur),
             frozenset(nxt),
+            compile_conjunction([c.formula for c in conjuncts]),
         )
 
     def holds(self, cur: State, nxt: State) -> bool:
-        return all(ev(cur, nxt) for ev in self.evaluators)
+        return self.whole(cur, nxt)
 
     def violated(self, cur: State, nxt: State) -> list[Conjunct]:
-        return [
-            c for c, ev in zip(self.conjuncts, self.evaluators, strict=True) if not ev(cur, nxt)
-        ]
+        if self.whole(cur, nxt):
+            return []
+        pairs = zip(self.conjuncts, self.evaluators, strict=True)
+        return [c for c, ev in pairs if not ev(cur, nxt)]
 
 
 class _Checker:
@@ -245,27 +254,29 @@ class _Checker:
         quantified = [v for v in game.sys_vars if v in self.env_safety.nxt]
         free = [v for v in game.env_vars if v not in self.env_safety.nxt]
         bits = len(read) + len(quantified)
-        if len(reachable) * 2**bits > self.limit:
+        # The allowed moves depend only on the current values env_safety reads: enumerate them
+        # once per distinct such valuation.
+        reads_now = sorted(self.env_safety.current)
+        keys = {s: tuple(self.values[s][v] for v in reads_now) for s in reachable}
+        distinct = len(set(keys.values()))
+        if distinct * 2**bits > self.limit:
             self.unchecked.append(
                 f"environment moves: the environment's safety reads {bits} next-state variables; "
-                f"{len(reachable)} states x 2^{bits} moves exceed the limit of {self.limit}"
+                f"{distinct} distinct current valuations x 2^{bits} moves exceed the limit of "
+                f"{self.limit}"
             )
             return
         successors: dict[StateId, list[State]] = {s: [] for s in reachable}
         for s, t in edges:
             successors[s].append(self.values[t])
+        cache: dict[tuple[bool, ...], list[dict[VarName, bool]]] = {}
         for s in reachable:
             cur = self.values[s]
-            result = missing_valuations(
-                lambda a, cur=cur: self.env_safety.holds(cur, a),  # type: ignore[misc]
-                read,
-                quantified,
-                free,
-                successors[s],
-                limit=self.limit,
-                examples=1,
-            )
-            assert isinstance(result, Missing)
+            wanted = cache.get(keys[s])
+            if wanted is None:
+                wanted = admitted(partial(self.env_safety.holds, cur), read, quantified)
+                cache[keys[s]] = wanted
+            result = missing_among(wanted, read, free, successors[s], examples=1)
             for example in result.examples:
                 more = f" ({result.count} moves lack one)" if result.count > 1 else ""
                 self.report(
@@ -290,25 +301,33 @@ class _Checker:
             graph = nx.DiGraph()
             graph.add_nodes_from(reachable)
             graph.add_edges_from(avoid)
-            for component in nx.strongly_connected_components(graph):
-                inner = {(s, t) for s, t in avoid if s in component and t in component}
-                if not inner:
+            component_of: dict[StateId, int] = {}
+            components: list[set[StateId]] = []
+            for k, component in enumerate(nx.strongly_connected_components(graph)):
+                components.append(component)
+                for s in component:
+                    component_of[s] = k
+            inner: dict[int, set[tuple[int, int]]] = {}
+            for s, t in avoid:
+                k = component_of[s]
+                if component_of[t] == k:
+                    inner.setdefault(k, set()).add((s, t))
+            for k, cycle_edges in sorted(inner.items()):
+                if not all(not marks.isdisjoint(cycle_edges) for marks in env_marks):
                     continue
-                if not all(marks & inner for marks in env_marks):
-                    continue
-                states = tuple(sorted(component))
-                shown = ", ".join(str(s) for s in states[:12]) + (
-                    ", ..." if len(states) > 12 else ""
-                )
-                fair = " while every environment goal holds on it" if self.env_goals else ""
-                self.report(
-                    Problem(
-                        "goal_avoiding_cycle",
-                        f"system goal {j} never holds on the cycle through states {shown}{fair}",
-                        states=states,
-                        origin=goal.conjuncts[0].origin,
-                    )
-                )
+                self.report_cycle(j, goal, tuple(sorted(components[k])))
+
+    def report_cycle(self, j: int, goal: _Part, states: tuple[StateId, ...]) -> None:
+        shown = ", ".join(str(s) for s in states[:12]) + (", ..." if len(states) > 12 else "")
+        fair = " while every environment goal holds on it" if self.env_goals else ""
+        self.report(
+            Problem(
+                "goal_avoiding_cycle",
+                f"system goal {j} never holds on the cycle through states {shown}{fair}",
+                states=states,
+                origin=goal.conjuncts[0].origin,
+            )
+        )
 
 
 def verify(

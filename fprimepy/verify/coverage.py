@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from fprimepy.logic.types import Valuation, VarName
 
-__all__ = ("Missing", "TooMany", "missing_valuations")
+__all__ = ("Missing", "TooMany", "admitted", "missing_among", "missing_valuations")
 
 
 @dataclass(frozen=True)
@@ -38,6 +38,46 @@ def _assignments(names: Sequence[VarName]) -> Iterator[dict[VarName, bool]]:
         yield dict(zip(names, bits, strict=True))
 
 
+def admitted(
+    allowed: Callable[[Mapping[VarName, bool]], bool],
+    read: Sequence[VarName],
+    quantified: Sequence[VarName],
+) -> list[dict[VarName, bool]]:
+    """The valuations ``a`` of ``read`` with ``allowed(a | e)`` for some valuation ``e`` of
+    ``quantified`` (``2^(|read| + |quantified|)`` calls at most)."""
+    return [a for a in _assignments(read) if any(allowed(a | e) for e in _assignments(quantified))]
+
+
+def missing_among(
+    wanted: Iterable[dict[VarName, bool]],
+    read: Sequence[VarName],
+    free: Sequence[VarName],
+    present: Iterable[Valuation],
+    *,
+    examples: int = 3,
+) -> Missing:
+    """The valuations ``a | f`` (``a`` in ``wanted``, ``f`` any valuation of ``free``) that no
+    ``present`` valuation matches."""
+    groups: dict[tuple[bool, ...], set[tuple[bool, ...]]] = {}
+    for v in present:
+        key = tuple(v[n] for n in read)
+        groups.setdefault(key, set()).add(tuple(v[n] for n in free))
+    want = 2 ** len(free)
+    found: list[dict[VarName, bool]] = []
+    count = 0
+    for a in wanted:
+        have = groups.get(tuple(a[n] for n in read), set())
+        if len(have) >= want:
+            continue
+        count += want - len(have)
+        if len(found) < examples:
+            for rest in itertools.product((False, True), repeat=len(free)):
+                if rest not in have:
+                    found.append(a | dict(zip(free, rest, strict=True)))
+                    break
+    return Missing(tuple(found), count)
+
+
 def missing_valuations(
     allowed: Callable[[Mapping[VarName, bool]], bool],
     read: Sequence[VarName],
@@ -56,23 +96,5 @@ def missing_valuations(
     bits = len(read) + len(quantified)
     if 2**bits > limit:
         return TooMany(bits)
-    groups: dict[tuple[bool, ...], set[tuple[bool, ...]]] = {}
-    for v in present:
-        key = tuple(v[n] for n in read)
-        groups.setdefault(key, set()).add(tuple(v[n] for n in free))
-    want = 2 ** len(free)
-    found: list[dict[VarName, bool]] = []
-    count = 0
-    for a in _assignments(read):
-        if not any(allowed(a | e) for e in _assignments(quantified)):
-            continue
-        have = groups.get(tuple(a[n] for n in read), set())
-        if len(have) >= want:
-            continue
-        count += want - len(have)
-        if len(found) < examples:
-            for rest in itertools.product((False, True), repeat=len(free)):
-                if rest not in have:
-                    found.append(a | dict(zip(free, rest, strict=True)))
-                    break
-    return Missing(tuple(found), count)
+    wanted = admitted(allowed, read, quantified)
+    return missing_among(wanted, read, free, present, examples=examples)

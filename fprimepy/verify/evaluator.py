@@ -1,18 +1,19 @@
 """A small formula evaluator of the verifier's own, so that it shares no code with the solver.
 
-A formula is compiled once into a Python closure over two valuations, the current state and the
-next state (for the variables under ``next``); evaluating the closure is several times faster than
-walking the tree for every transition of a large automaton.
+A formula is compiled once into a Python function over two valuations, the current state and the
+next state (for the variables under ``next``): the tree is translated to one Python expression
+(names become dictionary lookups, quoted with ``repr``), which evaluates several times faster
+than walking the tree for every transition of a large automaton.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 from fprimepy.logic.formula import And, Const, Formula, Iff, Implies, Next, Not, Or, Var
 from fprimepy.logic.types import VarName
 
-__all__ = ("Evaluator", "compile_formula", "mentioned")
+__all__ = ("Evaluator", "compile_conjunction", "compile_formula", "mentioned")
 
 State = Mapping[VarName, bool]
 Evaluator = Callable[[State, State], bool]
@@ -20,35 +21,43 @@ Evaluator = Callable[[State, State], bool]
 
 
 def compile_formula(f: Formula) -> Evaluator:
-    """A closure computing ``f`` on a (current, next) pair of valuations."""
-    return _compile(f, primed=False)
+    """A function computing ``f`` on a (current, next) pair of valuations.
+
+    The formula is translated to one Python expression over the two mappings (``c`` and ``n``),
+    compiled once: evaluating it costs one call instead of a walk over the tree.
+    """
+    code = compile(f"lambda c, n: {_source(f, primed=False)}", "<formula>", "eval")
+    evaluator: Evaluator = eval(code, {"__builtins__": {}})
+    return evaluator
 
 
-def _compile(f: Formula, primed: bool) -> Evaluator:
+def compile_conjunction(fs: Sequence[Formula]) -> Evaluator:
+    """A function computing the conjunction of ``fs`` (``True`` when empty)."""
+    body = " and ".join(f"({_source(f, primed=False)})" for f in fs) or "True"
+    evaluator: Evaluator = eval(
+        compile(f"lambda c, n: {body}", "<formula>", "eval"), {"__builtins__": {}}
+    )
+    return evaluator
+
+
+def _source(f: Formula, primed: bool) -> str:
     match f:
         case Const(value):
-            return lambda cur, nxt: value
+            return "True" if value else "False"
         case Var(name):
-            if primed:
-                return lambda cur, nxt: nxt[name]
-            return lambda cur, nxt: cur[name]
+            return f"{'n' if primed else 'c'}[{name!r}]"
         case Next(arg):
-            return _compile(arg, True)
+            return _source(arg, True)
         case Not(arg):
-            inner = _compile(arg, primed)
-            return lambda cur, nxt: not inner(cur, nxt)
+            return f"(not {_source(arg, primed)})"
         case And(args):
-            parts = tuple(_compile(a, primed) for a in args)
-            return lambda cur, nxt: all(p(cur, nxt) for p in parts)
+            return "(" + " and ".join(_source(a, primed) for a in args) + ")" if args else "True"
         case Or(args):
-            parts = tuple(_compile(a, primed) for a in args)
-            return lambda cur, nxt: any(p(cur, nxt) for p in parts)
+            return "(" + " or ".join(_source(a, primed) for a in args) + ")" if args else "False"
         case Implies(lhs, rhs):
-            a, b = _compile(lhs, primed), _compile(rhs, primed)
-            return lambda cur, nxt: (not a(cur, nxt)) or b(cur, nxt)
+            return f"((not {_source(lhs, primed)}) or {_source(rhs, primed)})"
         case Iff(lhs, rhs):
-            a, b = _compile(lhs, primed), _compile(rhs, primed)
-            return lambda cur, nxt: a(cur, nxt) == b(cur, nxt)
+            return f"({_source(lhs, primed)} == {_source(rhs, primed)})"
 
 
 def mentioned(f: Formula) -> tuple[set[VarName], set[VarName]]:

@@ -56,7 +56,7 @@ async def test_block_policy_makes_the_sending_component_wait_and_loses_nothing()
     source.connect_output("out", 0, sink.input_callable("blocking"))
     loop = asyncio.get_running_loop()
     src_started, sink_started = loop.create_future(), loop.create_future()
-    src_task = asyncio.create_task(source._start(src_started))
+    src_task = asyncio.create_task(source._run_lifecycle(src_started))
     await src_started
     source.input_callable("go")(5)  # the source sends 0..4 into a queue of 2
     for _ in range(20):
@@ -64,7 +64,7 @@ async def test_block_policy_makes_the_sending_component_wait_and_loses_nothing()
     # the sink is not running yet: its queue holds more than its capacity, the source waits
     assert len(sink._queue or ()) == 5
     assert source._blocked_on
-    sink_task = asyncio.create_task(sink._start(sink_started))
+    sink_task = asyncio.create_task(sink._run_lifecycle(sink_started))
     await sink_started
     for _ in range(50):
         await asyncio.sleep(0)

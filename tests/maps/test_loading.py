@@ -228,9 +228,26 @@ def test_region_named_boundary_in_yaml_is_an_error(write: Write) -> None:
         load_map(write("m.yaml", text))
 
 
+def test_region_names_must_be_propositions(write: Write) -> None:
+    with pytest.raises(InputError, match=r"m\.yaml:4:11: region name 'a b' must be a letter"):
+        load_map(write("m.yaml", YAML_MAP.replace("name: a\n", "name: a b\n")))
+    with pytest.raises(InputError, match=r"m\.yaml:4: 'others' is reserved for the free space"):
+        load_map(write("m.yaml", YAML_MAP.replace("name: a\n", "name: others\n")))
+
+
 def test_invalid_yaml_is_an_error_with_its_line(write: Write) -> None:
     with pytest.raises(InputError, match=r"m.yaml:2: not valid YAML"):
         load_map(write("m.yaml", "boundary: [[0, 0]\nregions: ]\n"))
+
+
+def test_broken_json_regions_are_an_error_with_their_line(write: Write) -> None:
+    text = (CORPUS / "lineFollower" / "linefollower.regions").read_text()
+    lines = text.splitlines()
+    number = next(i for i, line in enumerate(lines) if '"name": "r2"' in line)
+    lines[number] = lines[number].replace('"r2",', '"r2"')
+    with pytest.raises(InputError, match="Regions is not valid JSON: Expecting ','") as info:
+        load_map(write("broken.regions", "\n".join(lines)))
+    assert info.value.location is not None and info.value.location.line == number + 2
 
 
 def test_unknown_format_and_missing_file_are_errors(tmp_path: Path) -> None:

@@ -63,6 +63,14 @@ def test_map_decompose_reads_ltlmop_regions_and_writes_json(tmp_path: Path) -> N
     )
 
 
+def test_map_decompose_writes_an_ltlmop_decomposed_map(tmp_path: Path) -> None:
+    target = tmp_path / "rescap_decomposed.regions"
+    assert main(["map", "decompose", RESCAP, "-o", str(target)]) == 0
+    text = target.read_text()
+    assert text.startswith("# This is a region definition file for the LTLMoP toolkit.")
+    assert "\np1\tp2\t200\t-300\t200\t-150\n" in text
+
+
 def test_map_decompose_without_decomposition_keeps_regions(
     capsys: pytest.CaptureFixture[str],
 ) -> None:

@@ -236,3 +236,20 @@ def test_random_overlapping_polygons_give_a_convex_partition(seed: int) -> None:
         inside = world.region(name).polygon.intersection(box(0, 0, 100, 100)).difference(free)
         covered = sum(p.area for p in pieces.pieces_of(name))
         assert covered == pytest.approx(inside.area, abs=1e-6 * 100 * 100)
+
+
+def test_free_space_around_a_hundred_regions_is_a_convex_partition() -> None:
+    rng = random.Random(7)
+    regions = []
+    for i in range(10):
+        for j in range(10):
+            x, y = 100 * i + rng.uniform(10, 40), 100 * j + rng.uniform(10, 40)
+            size = rng.uniform(20, 50)
+            regions.append(Region(f"r{i}_{j}", box(x, y, x + size, y + size), obstacle=j == 5))
+    world = square_map(*regions, size=1000)
+    pieces = decompose(world)
+    obstacles = sum(r.area for r in world.obstacles)
+    assert_partition(pieces, 1000 * 1000 - obstacles)
+    assert all(len(pieces.mapping[r.name]) == 1 for r in world.free_regions)
+    free = len(pieces.mapping[OTHERS])
+    assert 100 < free < 6 * 100  # a few convex pieces around each hole

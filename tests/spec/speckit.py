@@ -145,9 +145,13 @@ def equivalent(a: Formula, b: Formula, samples: int = 64) -> bool:
     names = sorted({n for n, _ in variables(a) | variables(b)})
     rng = random.Random(7)
     if len(names) * 2 <= 12:
-        valuations: Iterable[tuple[bool, ...]] = itertools.product((False, True), repeat=2 * len(names))
+        valuations: Iterable[tuple[bool, ...]] = itertools.product(
+            (False, True), repeat=2 * len(names)
+        )
     else:
-        valuations = (tuple(rng.random() < 0.5 for _ in range(2 * len(names))) for _ in range(samples))
+        valuations = (
+            tuple(rng.random() < 0.5 for _ in range(2 * len(names))) for _ in range(samples)
+        )
     for values in valuations:
         cur = dict(zip(names, values[: len(names)], strict=True))
         nxt = dict(zip(names, values[len(names) :], strict=True))

@@ -18,8 +18,13 @@ R = {
     "r4": "(!s.bit0 & s.bit1 & s.bit2)",
     "r5": "(s.bit0 & !s.bit1 & !s.bit2)",
 }
-N = {k: v.replace("s.bit", "next(s.bit").replace("bit0", "bit0)").replace("bit1", "bit1)")
-     .replace("bit2", "bit2)") for k, v in R.items()}
+N = {
+    k: v.replace("s.bit", "next(s.bit")
+    .replace("bit0", "bit0)")
+    .replace("bit1", "bit1)")
+    .replace("bit2", "bit2)")
+    for k, v in R.items()
+}
 STAY = "( (next(s.bit0) <-> s.bit0) & (next(s.bit1) <-> s.bit1) & (next(s.bit2) <-> s.bit2) )"
 
 
@@ -46,11 +51,13 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ("Always not r3", [("sys_safety", "[]( ! (!next(s.bit0) & next(s.bit1) & !next(s.bit2)))")]),
     (
         "Always r1 or r2",
-        [(
-            "sys_safety",
-            "[]( (!next(s.bit0) & !next(s.bit1) & !next(s.bit2)) | "
-            "(!next(s.bit0) & !next(s.bit1) & next(s.bit2)))",
-        )],
+        [
+            (
+                "sys_safety",
+                "[]( (!next(s.bit0) & !next(s.bit1) & !next(s.bit2)) | "
+                "(!next(s.bit0) & !next(s.bit1) & next(s.bit2)))",
+            )
+        ],
     ),
     ("Always not (person and fire)", [("env_safety", "[]( ! (next(e.person) & next(e.fire)))")]),
     # liveness
@@ -89,11 +96,13 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "If you are in r1 and you are sensing fire then do not radio",
-        [(
-            "sys_safety",
-            "[]((( (!next(s.bit0) & !next(s.bit1) & !next(s.bit2)) ) & ( next(e.fire) ) ) -> "
-            "( ! next(s.radio)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "[]((( (!next(s.bit0) & !next(s.bit1) & !next(s.bit2)) ) & ( next(e.fire) ) ) -> "
+                "( ! next(s.radio)) )",
+            )
+        ],
     ),
     (
         "If you were in r1 then do not person",
@@ -105,10 +114,12 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "If you are sensing fire then always not r4",
-        [(
-            "sys_safety",
-            "[]((( next(e.fire) ) ) -> ( ! (!next(s.bit0) & next(s.bit1) & next(s.bit2))) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "[]((( next(e.fire) ) ) -> ( ! (!next(s.bit0) & next(s.bit1) & next(s.bit2))) )",
+            )
+        ],
     ),
     (
         "If you are sensing person then visit r2",
@@ -120,10 +131,12 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "Do pick_up if and only if you are sensing person and you are not activating carrying",
-        [(
-            "sys_safety",
-            "[]((( next(e.person) ) & !( next(s.carrying) ) ) <-> ( next(s.pick_up)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "[]((( next(e.person) ) & !( next(s.carrying) ) ) <-> ( next(s.pick_up)) )",
+            )
+        ],
     ),
     (
         "Do radio unless you are sensing fire",
@@ -131,10 +144,12 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "Do not carrying unless you are in r2",
-        [(
-            "sys_safety",
-            "[](( ! next(s.carrying)) | (( (!next(s.bit0) & !next(s.bit1) & next(s.bit2)) ) ))",
-        )],
+        [
+            (
+                "sys_safety",
+                "[](( ! next(s.carrying)) | (( (!next(s.bit0) & !next(s.bit1) & next(s.bit2)) ) ))",
+            )
+        ],
     ),
     (
         "If you are activating radio or you were activating radio then stay there",
@@ -163,44 +178,52 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     # memory
     (
         "carrying is set on pick_up and reset on radio",
-        [(
-            "sys_safety",
-            "([](( (s.pick_up) & !(s.radio)) -> next(s.carrying)) ) & "
-            "([]( (s.radio) -> !next(s.carrying)) ) & "
-            "([](( (s.carrying) & !(s.radio)) -> next(s.carrying)) ) & "
-            "([](( !(s.carrying) & !(s.pick_up)) -> !next(s.carrying)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "([](( (s.pick_up) & !(s.radio)) -> next(s.carrying)) ) & "
+                "([]( (s.radio) -> !next(s.carrying)) ) & "
+                "([](( (s.carrying) & !(s.radio)) -> next(s.carrying)) ) & "
+                "([](( !(s.carrying) & !(s.pick_up)) -> !next(s.carrying)) )",
+            )
+        ],
     ),
     (
         "carrying is set on person and reset on fire",
-        [(
-            "sys_safety",
-            "([](( (next(e.person)) & !(next(e.fire))) -> next(s.carrying)) ) & "
-            "([]( (next(e.fire)) -> !next(s.carrying)) ) & "
-            "([](( (s.carrying) & !(next(e.fire))) -> next(s.carrying)) ) & "
-            "([](( !(s.carrying) & !(next(e.person))) -> !next(s.carrying)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "([](( (next(e.person)) & !(next(e.fire))) -> next(s.carrying)) ) & "
+                "([]( (next(e.fire)) -> !next(s.carrying)) ) & "
+                "([](( (s.carrying) & !(next(e.fire))) -> next(s.carrying)) ) & "
+                "([](( !(s.carrying) & !(next(e.person))) -> !next(s.carrying)) )",
+            )
+        ],
     ),
     (
         "carrying is set on r2 and pick_up and reset on false",
-        [(
-            "sys_safety",
-            "([](( (CODE_r2 & s.pick_up) & !(FALSE)) -> next(s.carrying)) ) & "
-            "([]( (FALSE) -> !next(s.carrying)) ) & "
-            "([](( (s.carrying) & !(FALSE)) -> next(s.carrying)) ) & "
-            "([](( !(s.carrying) & !(CODE_r2 & s.pick_up)) -> !next(s.carrying)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "([](( (CODE_r2 & s.pick_up) & !(FALSE)) -> next(s.carrying)) ) & "
+                "([]( (FALSE) -> !next(s.carrying)) ) & "
+                "([](( (s.carrying) & !(FALSE)) -> next(s.carrying)) ) & "
+                "([](( !(s.carrying) & !(CODE_r2 & s.pick_up)) -> !next(s.carrying)) )",
+            )
+        ],
     ),
     # toggle
     (
         "carrying is toggled on person",
-        [(
-            "sys_safety",
-            "([](( (s.carrying) & (((e.person ) ))) -> !next(s.carrying)) ) & "
-            "([](( !(s.carrying) & (((e.person ) ))) -> next(s.carrying)) ) & "
-            "([](( (s.carrying) & !(((e.person ) ))) -> next(s.carrying)) ) & "
-            "([](( !(s.carrying) & !(((e.person ) ))) -> !next(s.carrying)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "([](( (s.carrying) & (((e.person ) ))) -> !next(s.carrying)) ) & "
+                "([](( !(s.carrying) & (((e.person ) ))) -> next(s.carrying)) ) & "
+                "([](( (s.carrying) & !(((e.person ) ))) -> next(s.carrying)) ) & "
+                "([](( !(s.carrying) & !(((e.person ) ))) -> !next(s.carrying)) )",
+            )
+        ],
     ),
     # groups and quantifiers
     (
@@ -209,11 +232,13 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "Group rooms is r1, r2, r3\nIf you are not activating carrying then visit all rooms",
-        [(
-            "sys_liveness",
-            "[]<>((!( s.carrying ) ) -> (CODE_r1)) & []<>((!( s.carrying ) ) -> (CODE_r2)) & "
-            "[]<>((!( s.carrying ) ) -> (CODE_r3))",
-        )],
+        [
+            (
+                "sys_liveness",
+                "[]<>((!( s.carrying ) ) -> (CODE_r1)) & []<>((!( s.carrying ) ) -> (CODE_r2)) & "
+                "[]<>((!( s.carrying ) ) -> (CODE_r3))",
+            )
+        ],
     ),
     (
         "Group rooms is r1, r2, r3\nGo to any rooms",
@@ -233,13 +258,15 @@ CASES: list[tuple[str, list[tuple[str, str]]]] = [
     ),
     (
         "Group rooms is r1, r2, r3\ncarrying is set on any rooms and reset on radio",
-        [(
-            "sys_safety",
-            "([](( (CODE_r1 | CODE_r2 | CODE_r3) & !(s.radio)) -> next(s.carrying)) ) & "
-            "([]( (s.radio) -> !next(s.carrying)) ) & "
-            "([](( (s.carrying) & !(s.radio)) -> next(s.carrying)) ) & "
-            "([](( !(s.carrying) & !(CODE_r1 | CODE_r2 | CODE_r3)) -> !next(s.carrying)) )",
-        )],
+        [
+            (
+                "sys_safety",
+                "([](( (CODE_r1 | CODE_r2 | CODE_r3) & !(s.radio)) -> next(s.carrying)) ) & "
+                "([]( (s.radio) -> !next(s.carrying)) ) & "
+                "([](( (s.carrying) & !(s.radio)) -> next(s.carrying)) ) & "
+                "([](( !(s.carrying) & !(CODE_r1 | CODE_r2 | CODE_r3)) -> !next(s.carrying)) )",
+            )
+        ],
     ),
     # after each time
     (

@@ -58,9 +58,9 @@ def test_repeatedly_is_a_liveness() -> None:
 
 def test_symbolic_operators_are_accepted_as_in_the_thesis() -> None:
     # thesis §4.1.2: "you start in left and !nofly with false"
-    assert sentence_conjuncts(compile_text("you start in r1 & !r2 with false")) == sentence_conjuncts(
-        compile_text("you start in r1 and not r2 with false")
-    )
+    assert sentence_conjuncts(
+        compile_text("you start in r1 & !r2 with false")
+    ) == sentence_conjuncts(compile_text("you start in r1 and not r2 with false"))
 
 
 def test_each_copies_the_sentence_per_member_of_a_sensor_group() -> None:
@@ -159,7 +159,10 @@ def test_sentences_keep_their_line_and_column() -> None:
 
 def test_every_conjunct_names_its_sentence() -> None:
     compiled = compile_text("Env starts with false\n\n# patrol\nVisit r1\n", file="m.txt")
-    origins = {(c.origin.line, c.origin.text) for _, c in compiled.game.conjuncts()
-               if c.origin.kind == "sentence"}
+    origins = {
+        (c.origin.line, c.origin.text)
+        for _, c in compiled.game.conjuncts()
+        if c.origin.kind == "sentence"
+    }
     assert origins == {(1, "Env starts with false"), (4, "Visit r1")}
     assert [(s.line, s.kind) for s in compiled.sentences] == [(1, "EnvInit"), (4, "Plain")]

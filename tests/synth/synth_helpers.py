@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import networkx as nx
+
 from fprimepy.logic import Automaton, Conjunct, Formula, GR1Game, Origin
 from fprimepy.logic.formula import evaluate, variables
 from fprimepy.synth import parse_infix

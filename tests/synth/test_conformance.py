@@ -101,8 +101,9 @@ def test_small_corpus_verdict(name: str, backend: str, check_strategy: Checker) 
 
 @pytest.mark.parametrize("name", sorted(MEDIUM_CORPUS))
 def test_medium_corpus_verdict_on_cudd(name: str) -> None:
-    assert solve(read_game_json(CORPUS / f"{name}.json"), backend="cudd").realizable == (
-        MEDIUM_CORPUS[name]
+    assert (
+        solve(read_game_json(CORPUS / f"{name}.json"), backend="cudd").realizable
+        == (MEDIUM_CORPUS[name])
     )
 
 

@@ -183,3 +183,44 @@ def test_replay_of_a_deadlock_case_ends_in_checkmate(games: dict[str, GR1Game]) 
     assert out.rstrip().endswith(
         "Environment: fire=0 person=1 hazardous_item=0\nCheckmate: no possible system moves."
     )
+
+
+def test_counterstrategy_of_unsynth_counter_wins_every_play() -> None:
+    import itertools
+
+    import networkx as nx
+
+    from fprimepy.logic.formula import evaluate
+    from fprimepy.synth.diagnosis import counterstrategy
+
+    game = compile_path(str(UNSYNTH / "unsynth_counter.spec")).game
+    aut = counterstrategy(game, semantics="robotics")
+    assert aut.initial
+    values = {s: {**st.inputs, **st.outputs} for s, st in aut.states.items()}
+
+    def holds(part: str, cur: dict[str, bool], nxt: dict[str, bool]) -> bool:
+        return all(evaluate(c.formula, cur, nxt) for c in game.part(part))  # type: ignore[arg-type]
+
+    graph = nx.DiGraph()
+    for s, st in aut.states.items():
+        cur = values[s]
+        moves = {tuple(values[t][v] for v in game.env_vars) for t in st.successors}
+        assert len(moves) <= 1  # the environment plays one move
+        for t in st.successors:
+            assert holds("env_safety", cur, values[t])
+            assert holds("sys_safety", cur, values[t])
+            graph.add_edge(s, t)
+        if st.successors:
+            # every answer the system's safety allows is a successor
+            env_next = {v: values[st.successors[0]][v] for v in game.env_vars}
+            legal = 0
+            for bits in itertools.product((False, True), repeat=len(game.sys_vars)):
+                nxt = env_next | dict(zip(game.sys_vars, bits, strict=True))
+                legal += holds("sys_safety", cur, nxt)
+            assert legal == len(st.successors)
+    # the only goal ("Visit porch") is never on a cycle: every play visits it finitely often
+    goal = game.sys_liveness[0].formula
+    component = {s: k for k, c in enumerate(nx.strongly_connected_components(graph)) for s in c}
+    for s, t in graph.edges:
+        if evaluate(goal, values[t]):
+            assert component[s] != component[t]

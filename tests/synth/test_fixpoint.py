@@ -6,6 +6,7 @@ import io
 
 import pytest
 from rich.console import Console
+from synth_helpers import CORPUS, make_game
 
 from fprimepy.logic import GR1Game
 from fprimepy.synth import (
@@ -18,7 +19,6 @@ from fprimepy.synth import (
     winning_set,
 )
 from fprimepy.synth.progress import FixpointProgress
-from synth_helpers import CORPUS, make_game
 
 
 def door_game(*, env_opens_door: bool) -> GR1Game:
@@ -121,7 +121,9 @@ def test_early_exit_reports_a_superset_that_already_fails() -> None:
     assert (full.z & ~fast.z) == g.bdd.false
 
 
-@pytest.mark.parametrize("name", ["grid_4x4_k2", "grid_4x4_k2_unreal", "gen_buf_realizable_5_genbuf"])
+@pytest.mark.parametrize(
+    "name", ["grid_4x4_k2", "grid_4x4_k2_unreal", "gen_buf_realizable_5_genbuf"]
+)
 def test_fixpoint_recycling_does_not_change_the_winning_set(name: str) -> None:
     g = build_symbolic(read_slugsin(CORPUS / f"{name}.slugsin"))
     recycled = solve_fixpoint(g, early_exit=False, recycle=True)

@@ -99,3 +99,26 @@ def test_automaton_without_the_game_variables_is_wrong(game: Path, tmp_path: Pat
     aut = tmp_path / "other.aut"
     aut.write_text("State 0 with rank 0 -> <smoke:0, alarm:0>\n\tWith successors : 0\n")
     assert main(["verify", "--slugsin", str(game), str(aut)]) == 1
+
+
+FIREFIGHTING = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec")
+
+
+@pytest.mark.skipif(not FIREFIGHTING.is_file(), reason="the LTLMoP corpus is not here")
+def test_ltlmop_spec_and_solver_strategy(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from fprimepy.spec import compile_path
+    from fprimepy.synth import solve
+    from fprimepy.synth.formats import write_automaton
+
+    game = compile_path(str(FIREFIGHTING)).game
+    aut = solve(game, semantics="robotics").strategy()
+    path = write_automaton(aut, tmp_path / "firefighting.aut")
+    assert main(["verify", str(FIREFIGHTING), str(path), "--semantics", "robotics"]) == 0
+    assert capsys.readouterr().out.startswith("OK: the strategy satisfies the specification")
+    # without its last state's successors the strategy is wrong
+    text = path.read_text().rstrip("\n").rsplit("\n", 1)[0] + "\n\tWith no successors.\n"
+    path.write_text(text)
+    assert main(["verify", str(FIREFIGHTING), str(path), "--semantics", "robotics"]) == 1
+    assert "missing successor" in capsys.readouterr().out

@@ -64,8 +64,28 @@ def baseline(count: int) -> None:
     )
 
 
+def holes(count: int) -> None:
+    """Free space around ``count`` small disjoint squares: the convex split of a holed part."""
+    rng = random.Random(SEED)
+    side = int(count**0.5)
+    cell = SIZE / side
+    regions = []
+    for k in range(side * side):
+        x = (k % side) * cell + rng.uniform(0.1, 0.4) * cell
+        y = (k // side) * cell + rng.uniform(0.1, 0.4) * cell
+        w = rng.uniform(0.2, 0.5) * cell
+        regions.append(Region(f"r{k + 1}", box(x, y, x + w, y + w)))
+    region_map = RegionMap(tuple(regions), Region("boundary", box(0, 0, SIZE, SIZE)))
+    start = time.perf_counter()
+    decomposition = decompose(region_map)
+    seconds = time.perf_counter() - start
+    others = len(decomposition.mapping["others"])
+    print(f"free space around {side * side} squares: {others} convex pieces in {seconds:.2f} s")
+
+
 def main() -> None:
     baseline(10)
+    holes(100)
     region_map = random_map(RECTANGLES, SEED)
     start = time.perf_counter()
     decomposition = decompose(region_map)

@@ -85,7 +85,7 @@ async def ports_rate(n: int) -> float:
     loop = asyncio.get_running_loop()
     consumer.expected, consumer.done = n, loop.create_future()
     ready = [loop.create_future(), loop.create_future()]
-    tasks = [asyncio.create_task(c._start(f)) for c, f in zip((producer, consumer), ready, strict=True)]
+    tasks = [asyncio.create_task(c._run_lifecycle(f)) for c, f in zip((producer, consumer), ready, strict=True)]
     await asyncio.gather(*ready)
     start = time.perf_counter()
     producer.input_callable("kick")(n)

@@ -7,8 +7,9 @@ omega, for each game), so every ratio compares runs made back to back on the sam
 
 * fprimepy: ``read_slugsin`` -> ``solve`` (``solve_s`` = the fixpoint, BDD build excluded) ->
   ``Solution.strategy()`` (``strategy_s`` = symbolic strategy + explicit automaton; ``states``).
-  Explicit strategies are capped at ``--max-states`` states: past the cap (GenBuf, AMBA 2-3, whose
-  explicit strategies explode in slugs and omega too) ``states`` is null.
+  Explicit strategies are capped at ``--max-states`` states and ``--strategy-seconds`` of
+  enumeration: past the cap (GenBuf 10/20, AMBA 2-3, whose explicit strategies explode in slugs
+  and omega too) ``states`` and ``strategy_s`` are null and the row's ``notes`` say so.
 * omega 0.4.0 (``omega.games.gr1``, same dd.cudd): the JSON game's BDDs built with the same
   formula builder into an ``omega.symbolic.temporal.Automaton`` (``qinit = '\\A \\E'``,
   ``moore = False``, ``plus_one = False``: slugs's semantics, as in ``reference/synthesis.md``);
@@ -34,7 +35,7 @@ CORPUS = Path("/work/shared/corpus/gr1")
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _worker_fprimepy(name: str, max_states: int) -> None:
+def _worker_fprimepy(name: str, max_states: int, max_seconds: float) -> None:
     from fprimepy.synth import read_slugsin, solve
 
     game = read_slugsin(CORPUS / f"{name}.slugsin")
@@ -52,7 +53,7 @@ def _worker_fprimepy(name: str, max_states: int) -> None:
         return
     start = time.perf_counter()
     try:
-        automaton = solution.strategy(max_states=max_states)
+        automaton = solution.strategy(max_states=max_states, max_seconds=max_seconds)
         states: int | None = len(automaton)
     except OverflowError:
         states = None
@@ -67,6 +68,7 @@ def _worker_omega(name: str) -> None:
     from omega.games import gr1
     from omega.symbolic.temporal import Automaton
 
+    from fprimepy.logic.game import Part
     from fprimepy.synth import read_game_json
     from fprimepy.synth.backend import Backend
     from fprimepy.synth.symbolic import FormulaBuilder, conjoin
@@ -78,8 +80,8 @@ def _worker_omega(name: str) -> None:
     aut.varlist["sys"] = list(game.sys_vars)
     build = FormulaBuilder(Backend(name="cudd", bdd=aut.bdd, module=dd.cudd))
 
-    def part(key: str) -> Any:
-        return conjoin([build.build(c.formula) for c in game.part(key)], aut.true)  # type: ignore[arg-type]
+    def part(key: Part) -> Any:
+        return conjoin([build.build(c.formula) for c in game.part(key)], aut.true)
 
     aut.init["env"] = part("env_init")
     aut.init["sys"] = part("sys_init")
@@ -127,12 +129,15 @@ def main() -> None:
     parser.add_argument("--reps", type=int, default=1)
     parser.add_argument("--timeout", type=float, default=120.0, help="seconds per process")
     parser.add_argument("--max-states", type=int, default=25000)
+    parser.add_argument(
+        "--strategy-seconds", type=float, default=20.0, help="explicit enumeration budget"
+    )
     parser.add_argument("--no-omega", action="store_true")
     args = parser.parse_args()
     if args.worker:
         tool, name = args.worker[0], args.worker[1]
         if tool == "fprimepy":
-            _worker_fprimepy(name, int(args.worker[2]))
+            _worker_fprimepy(name, int(args.worker[2]), float(args.worker[3]))
         else:
             _worker_omega(name)
         return
@@ -141,7 +146,8 @@ def main() -> None:
     notes: dict[str, list[str]] = {n: [] for n in names}
     for _ in range(args.reps):
         for name in names:
-            ours, ours_late = _run(["fprimepy", name, str(args.max_states)], args.timeout)
+            worker = ["fprimepy", name, str(args.max_states), str(args.strategy_seconds)]
+            ours, ours_late = _run(worker, args.timeout)
             theirs: dict[str, Any] = {}
             if not args.no_omega:
                 theirs, theirs_late = _run(["omega", name], args.timeout)
@@ -160,7 +166,10 @@ def main() -> None:
 
         states = [r.get("states") for r in rows]
         if any(s is None and r.get("realizable") for s, r in zip(states, rows, strict=True)):
-            notes[name].append(f"explicit strategy > {args.max_states} states (not enumerated)")
+            notes[name].append(
+                f"explicit strategy > {args.max_states} states or > {args.strategy_seconds:g} s"
+                " (not enumerated: it explodes)"
+            )
         realizable = rows[0].get("realizable") if rows else None
         omega_real = rows[0].get("omega_realizable") if rows else None
         if omega_real is not None and omega_real != realizable:

@@ -1,0 +1,28 @@
+"""The mission control system (thesis chapter 3): global control, logic control, action execution."""
+
+from components.mission.actions import (
+    Action,
+    InterruptibleAction,
+    MoveAction,
+    StartAction,
+    SyncAction,
+    UninterruptibleAction,
+)
+from components.mission.control import Controller, EnvManager, SimManager, sensor_enum
+from components.mission.executor import Assumption, Executor, SignalRule
+
+__all__ = (
+    "Action",
+    "Assumption",
+    "Controller",
+    "EnvManager",
+    "Executor",
+    "InterruptibleAction",
+    "MoveAction",
+    "SignalRule",
+    "SimManager",
+    "StartAction",
+    "SyncAction",
+    "UninterruptibleAction",
+    "sensor_enum",
+)

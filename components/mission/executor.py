@@ -1,0 +1,457 @@
+"""The strategy executor (thesis §3.3, Algorithm 3-3), event-driven.
+
+It holds the strategy automaton and the sensed values, and on every wake-up (from its controller) or
+environment change (from the EnvManager, handled as soon as it arrives, not at the next poll) it:
+
+1. reacts to an environment change: picks the successor of the current state that matches the new
+   sensed values (Algorithm 3-1) and retargets the actions in progress;
+2. checks whether the actions of the transition in progress have finished (``Act`` flag 1 / 3);
+3. when they all have, commits the new state (``SHOW_TRANSITION``), picks the next one and starts its
+   actions (Algorithm 3-2).
+
+When no successor matches (the environment broke an assumption) it emits ``ASSUMPTION_VIOLATED``
+naming the assumption's sentence, and applies the mission's policy: ``hold`` (stay, stop moving),
+``stop`` (pause the mission) or ``continue`` (jump to the closest state matching the sensed values).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from fprimepy import (
+    U32,
+    ActiveComponent,
+    CmdResponse,
+    CommandError,
+    Severity,
+    String,
+    async_input,
+    command,
+    event,
+    output,
+    telemetry,
+)
+from fprimepy.logic import Automaton, Formula
+from fprimepy.logic.formula import evaluate
+
+from components.mission import strategy as strat
+from components.mission.ports import (
+    ACT_START,
+    ACT_STARTED,
+    ACT_STOP,
+    ACT_STOPPED,
+    CTRL_PAUSE,
+    CTRL_RESET,
+    CTRL_START,
+    Act,
+    Callback,
+    EnvSet,
+    ExeCtrl,
+    Move,
+    Signal,
+    Wake,
+)
+
+__all__ = ("Assumption", "Executor", "Policy", "SignalRule")
+
+Policy = Literal["hold", "stop", "continue"]
+MAX_ACTIONS = 16
+
+
+@dataclass(frozen=True)
+class Assumption:
+    """An environment safety assumption, with the sentence it came from."""
+
+    text: str
+    formula: Formula
+
+
+@dataclass(frozen=True)
+class SignalRule:
+    """Collaboration: when ``proposition`` becomes ``when``, send ``name`` out of ``signalOut[index]``
+    (with this robot's region when ``with_region``)."""
+
+    proposition: str
+    name: str
+    index: int = 0
+    with_region: bool = False
+    when: bool = True
+
+
+class Executor(ActiveComponent):
+    """Runs one robot's strategy automaton; one instance per robot."""
+
+    callbackOut = output(Callback)
+    startOut = output(Act)
+    moveOut = output(Move)
+    actOut = output(Act, size=MAX_ACTIONS)
+    signalOut = output(Signal, size=4)
+
+    CurrentState = telemetry(U32, id=0, update="on_change")
+    CurrentRegion = telemetry(String[40], id=1, update="on_change")
+    Goal = telemetry(U32, id=2, update="on_change")
+    ActiveActions = telemetry(String[200], id=3, update="on_change")
+
+    def __init__(
+        self,
+        name: str,
+        *,
+        mission: str = "",
+        automaton: Automaton | None = None,
+        strategy: str | None = None,
+        spec: str = "",
+        sensors: Sequence[str] = (),
+        actions: Sequence[str] = (),
+        customs: Sequence[str] = (),
+        region_names: Mapping[str, Sequence[str]] | None = None,
+        assumptions: Sequence[Assumption] = (),
+        policy: Policy = "hold",
+        seed: int | None = None,
+        signals: Sequence[SignalRule] = (),
+        signal_sensors: Mapping[str, str] | None = None,
+        **kwargs: Any,
+    ) -> None:
+        super().__init__(name, **kwargs)
+        if len(actions) > MAX_ACTIONS:
+            raise ValueError(f"{name}: at most {MAX_ACTIONS} actions, not {len(actions)}")
+        if policy not in ("hold", "stop", "continue"):
+            raise ValueError(f"{name}: policy must be hold, stop or continue, not {policy!r}")
+        self.mission = mission or name
+        self.strategy_path = strategy
+        self.spec = spec
+        self.aut: Automaton | None = automaton
+        self.sensor_names = tuple(sensors)
+        self.action_names = tuple(actions)
+        self.custom_names = tuple(customs)
+        self.region_names = {k: tuple(v) for k, v in (region_names or {}).items()}
+        self.assumptions = tuple(assumptions)
+        self.policy: Policy = policy
+        self.rng = random.Random(seed) if seed is not None else None
+        self.signals = tuple(signals)
+        self.signal_sensors = dict(signal_sensors or {})
+        self.sensed: dict[str, bool] = dict.fromkeys(self.sensor_names, False)
+        self.target_region: str | None = None  # a region received with a collaboration signal
+        self.reset_state()
+
+    def reset_state(self) -> None:
+        self.current: int | None = None
+        self.target: int | None = None
+        self.on: set[str] = set()
+        self.pending_start: set[str] = set()
+        self.pending_stop: set[str] = set()
+        self.running = False
+        self.started = False
+        self.env_changed = False
+        self._violation: tuple[int, tuple[bool, ...]] | None = None
+        self.steps = 0
+
+    # -------------------------------------------------------------- setup
+    def setup(self) -> None:
+        if self.aut is None and self.strategy_path:
+            self.aut = self._load(self.strategy_path)
+
+    def _load(self, path: str) -> Automaton:
+        from fprimepy.synth.formats import read_automaton
+
+        return read_automaton(Path(path), env_vars=self.sensor_names or None, sys_vars=None)
+
+    # -------------------------------------------------------------- control
+    @async_input(ExeCtrl)
+    async def exeCtrlIn(self, index: int, control: int) -> None:
+        if control == CTRL_START:
+            await self._start_mission()
+        elif control == CTRL_PAUSE:
+            if self.running:
+                self.running = False
+                self.STOP_RECV(self.mission)
+        elif control == CTRL_RESET:
+            self._stop_all()
+            self.reset_state()
+            self.RESET_RECV(self.mission)
+        else:
+            raise ValueError(f"unknown control id {control} (0 start, 1 pause, 2 reset)")
+
+    async def _start_mission(self) -> None:
+        if self.aut is None:
+            raise RuntimeError(f"{self.name} has no strategy to run")
+        if self.running:
+            return
+        if self.current is None:
+            self.INIT_SUCC(self.mission, self.spec)
+        self.running = True
+        self.START_RECV(self.mission)
+        if not self.started:
+            await self._take_off()
+            self.started = True
+            first = strat.initial_state(self.aut, self.sensed)
+            if first is None:
+                self.NO_INITIAL_STATE(self.mission, self._sensor_text(self.sensed))
+                self.running = False
+                return
+            self._commit(first)
+            self._begin(first, move=False)
+            self.pending_start.clear()
+            self._plan()
+        else:
+            self._step()
+
+    async def _take_off(self) -> None:
+        if not self.startOut.is_connected():
+            return
+        self.startOut(ACT_START)
+        while not self.startOut(ACT_STARTED):
+            await self.clock.sleep(0.05)
+
+    # -------------------------------------------------------------- the step (Algorithm 3-3)
+    @async_input(Wake)
+    def wakeIn(self, index: int, cycle: int) -> None:
+        if self.running:
+            self._step()
+        if self.callbackOut.is_connected():
+            self.callbackOut(cycle)
+
+    @async_input(EnvSet, priority=10)
+    def envSetIn(self, index: int, sensor: str, value: bool) -> None:
+        if sensor not in self.sensed:
+            raise ValueError(f"{self.name}: unknown sensor {sensor!r} (sensors: {', '.join(self.sensed)})")
+        if self.sensed[sensor] == value:
+            return
+        self.sensed[sensor] = value
+        self.env_changed = True
+        self.ENV_UPDATE(self.mission, sensor, int(value))
+        if self.running:
+            self._step()
+
+    @async_input(Signal, priority=10)
+    def signalIn(self, index: int, name: str, value: bool, region: str) -> None:
+        if region:
+            self.target_region = region
+        sensor = self.signal_sensors.get(name, name)
+        self.envSetIn(index, sensor, value)
+
+    def _step(self) -> None:
+        assert self.aut is not None
+        self.steps += 1
+        if self.current is None:
+            return
+        if self.env_changed:
+            self.env_changed = False
+            self._plan()
+            return
+        if self.target is None:
+            self._plan()
+            return
+        if self._transition_done():
+            self._commit(self.target)
+            self._plan()
+
+    def _plan(self) -> None:
+        """Pick the successor of the current state for the sensed values and start its actions."""
+        assert self.aut is not None and self.current is not None
+        nxt = strat.next_state(self.aut, self.current, self.sensed, self.rng)
+        if nxt is None:
+            self._violated()
+            return
+        self._violation = None
+        self.target = nxt
+        self._begin(nxt)
+
+    def _begin(self, nxt: int, *, move: bool = True) -> None:
+        """Command the actions and the motion of the transition to ``nxt`` (Algorithm 3-2).
+
+        The comparison is with what is commanded now, not with the current state, so a transition
+        retargeted by an environment change stops what the new target no longer needs.
+        """
+        assert self.aut is not None
+        want = self.aut.states[nxt].outputs
+        for action in self.action_names:
+            if want.get(action, False) and action not in self.on:
+                self.on.add(action)
+                self.pending_stop.discard(action)
+                self.pending_start.add(action)
+                self._act(action, ACT_START)
+            elif not want.get(action, False) and action in self.on:
+                self.on.discard(action)
+                self.pending_start.discard(action)
+                self.pending_stop.add(action)
+                self._act(action, ACT_STOP)
+        region = self.aut.region(nxt)
+        if move and region is not None and self.moveOut.is_connected():
+            self.moveOut(ACT_START, region)
+        if self.current is not None:
+            self._signal_changes(self.current, nxt)
+        self.ActiveActions.write(",".join(a for a in self.action_names if a in self.on))
+
+    def _transition_done(self) -> bool:
+        assert self.aut is not None and self.target is not None
+        self.pending_start = {a for a in self.pending_start if not self._act(a, ACT_STARTED)}
+        self.pending_stop = {a for a in self.pending_stop if not self._act(a, ACT_STOPPED)}
+        done = not self.pending_start and not self.pending_stop
+        region = self.aut.region(self.target)
+        if region is not None and self.moveOut.is_connected():
+            done = bool(self.moveOut(ACT_STARTED, region)) and done
+        return done
+
+    def _act(self, action: str, flag: int) -> bool:
+        index = self.action_names.index(action)
+        if not self.actOut.is_connected(index):
+            return True
+        return bool(self.actOut[index](flag))
+
+    def _stop_all(self) -> None:
+        for action in sorted(self.on):
+            self._act(action, ACT_STOP)
+        self.on.clear()
+        self.pending_start.clear()
+        self.pending_stop.clear()
+        if self.moveOut.is_connected():
+            self.moveOut(ACT_STOP, "")
+
+    def _commit(self, state: int) -> None:
+        assert self.aut is not None
+        self.current, self.target = state, None
+        s = self.aut.states[state]
+        self.CurrentState.write(state)
+        self.Goal.write(s.rank)
+        region = self.aut.region(state)
+        if region is not None:
+            self.CurrentRegion.write(region)
+        self.SHOW_TRANSITION(self.mission, state, self.describe(state))
+
+    def _signal_changes(self, cur: int, nxt: int) -> None:
+        assert self.aut is not None
+        before, after = self.aut.states[cur], self.aut.states[nxt]
+        for rule in self.signals:
+            was, now = before.value(rule.proposition), after.value(rule.proposition)
+            if was != now and self.signalOut.is_connected(rule.index):
+                region = (self.aut.region(cur) or "") if rule.with_region else ""
+                self.signalOut[rule.index](rule.name, now == rule.when, region)
+
+    # -------------------------------------------------------------- assumption violations
+    def _violated(self) -> None:
+        assert self.aut is not None and self.current is not None
+        situation = (self.current, tuple(self.sensed.values()))
+        if situation == self._violation:
+            return  # reported already; planning is retried on every wake-up
+        self._violation = situation
+        broken = self.broken_assumption()
+        self.ASSUMPTION_VIOLATED(self.mission, self.current, self._sensor_text(self.sensed), broken, self.policy)
+        if self.policy == "stop":
+            self._stop_all()
+            self.running = False
+            self.STOP_RECV(self.mission)
+        elif self.policy == "hold":
+            if self.moveOut.is_connected():
+                self.moveOut(ACT_STOP, "")
+            self.target = None
+        else:
+            closest = strat.closest_state(self.aut, self.aut.states[self.current], self.sensed)
+            if closest is None:
+                self.target = None
+                return
+            self._commit(closest)
+            self._plan()
+
+    def broken_assumption(self) -> str:
+        """The sentence of the first environment assumption the sensed values violate, if known."""
+        assert self.aut is not None and self.current is not None
+        state = self.aut.states[self.current]
+        current = {**dict(state.inputs), **dict(state.outputs)}
+        for assumption in self.assumptions:
+            try:
+                if not evaluate(assumption.formula, current, dict(self.sensed)):
+                    return assumption.text
+            except KeyError:
+                continue
+        return "an environment assumption"
+
+    # -------------------------------------------------------------- strategy reload
+    @command(opcode=0, kind="async")
+    def LOAD_STRATEGY(self, path: String[200]) -> None:
+        """Replace the strategy, keeping the run going from the equivalent state."""
+        try:
+            new = self._load(path)
+        except Exception as exc:
+            self.STRATEGY_REFUSED(self.mission, path, f"cannot read it: {exc}")
+            raise CommandError(CmdResponse.EXECUTION_ERROR, str(exc)) from None
+        if self.current is None or self.aut is None:
+            self.aut = new
+            self.STRATEGY_LOADED(self.mission, path, 0)
+            return
+        state = self.aut.states[self.current]
+        same = [
+            sid
+            for sid, s in sorted(new.states.items())
+            if dict(s.inputs) == dict(state.inputs) and dict(s.outputs) == dict(state.outputs)
+        ]
+        if not same:
+            self.STRATEGY_REFUSED(self.mission, path, f"no state matches the current state #{self.current}")
+            raise CommandError(CmdResponse.EXECUTION_ERROR, "current state not in the new strategy")
+        self.aut = new
+        self._commit(same[0])
+        self.STRATEGY_LOADED(self.mission, path, same[0])
+        if self.running:
+            self._plan()
+
+    # -------------------------------------------------------------- texts
+    def describe(self, state: int) -> str:
+        """``@Sensor: enemy[0] ...; @Action: ...; @Customs: ...; @Region: p12(down)``."""
+        assert self.aut is not None
+        s = self.aut.states[state]
+
+        def flags(names: Sequence[str]) -> str:
+            return " ".join(f"{n}[{int(s.value(n))}]" for n in names if n in s.inputs or n in s.outputs)
+
+        region = self.aut.region(state)
+        where = ""
+        if region is not None:
+            names = [r for r in self.region_names.get(region, ()) if r != region]
+            where = f"{region}({','.join(names)})" if names else region
+        return (
+            f"@Sensor: {flags(self.sensor_names)}; @Action: {flags(self.action_names)}; "
+            f"@Customs: {flags(self.custom_names)}; @Region: {where}"
+        )
+
+    @staticmethod
+    def _sensor_text(sensed: Mapping[str, bool]) -> str:
+        return " ".join(f"{k}[{int(v)}]" for k, v in sensed.items())
+
+    @event(Severity.ACTIVITY_HI, "[{}] Strategy initializes successfully. Specification is located at: [{}]", id=0)
+    def INIT_SUCC(self, mission: String[40], spec: String[200]) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] State #{} === {}.", id=1)
+    def SHOW_TRANSITION(self, mission: String[40], state: U32, text: String[400]) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, ">> [{}] Environment Sensor Updates: {} = {}", id=2)
+    def ENV_UPDATE(self, mission: String[40], sensor: String[40], value: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] Simulation Starts --", id=3)
+    def START_RECV(self, mission: String[40]) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] Simulation Stopped --", id=4)
+    def STOP_RECV(self, mission: String[40]) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] Simulation Reset --", id=5)
+    def RESET_RECV(self, mission: String[40]) -> None: ...
+
+    @event(
+        Severity.WARNING_HI,
+        "[{}] No successor of state #{} matches {}: the environment broke \"{}\"; policy: {}",
+        id=6,
+    )
+    def ASSUMPTION_VIOLATED(
+        self, mission: String[40], state: U32, sensed: String[200], assumption: String[200], policy: String[10]
+    ) -> None: ...
+
+    @event(Severity.WARNING_HI, "[{}] No initial state matches {}; unable to execute", id=7)
+    def NO_INITIAL_STATE(self, mission: String[40], sensed: String[200]) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] Strategy {} loaded; continuing from state #{}", id=8)
+    def STRATEGY_LOADED(self, mission: String[40], path: String[200], state: U32) -> None: ...
+
+    @event(Severity.WARNING_HI, "[{}] Strategy {} refused: {}", id=9)
+    def STRATEGY_REFUSED(self, mission: String[40], path: String[200], reason: String[200]) -> None: ...

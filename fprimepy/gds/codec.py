@@ -1,0 +1,204 @@
+"""Values on the ground link: command arguments typed on a console, and packets <-> records.
+
+:func:`split_arguments` cuts a command line into tokens with their columns (whitespace or commas
+separate; ``"double quotes"`` keep spaces); :func:`convert_argument` turns one token into a value
+of the argument's F Prime type (enum names, ``true``/``false``, ``0x`` integers, ranges checked).
+"""
+
+from __future__ import annotations
+
+import enum
+import functools
+import struct
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import pydantic
+
+from fprimepy.core.events import EventSpec
+from fprimepy.core.fw import EventRecord, TlmRecord
+from fprimepy.core.types import base_type, deserialize, fw_type_of, serialize
+from fprimepy.gds.dictionary import Arg, CommandDef, Dictionary
+from fprimepy.gds.packets import (
+    TIME_SIZE,
+    EventPacket,
+    PacketError,
+    TelemetryPacket,
+    decode_time,
+    encode_event,
+    encode_telemetry,
+)
+
+__all__ = (
+    "Token",
+    "convert_argument",
+    "decode_args",
+    "decode_event",
+    "decode_telemetry",
+    "encode_args",
+    "event_packet",
+    "split_arguments",
+    "telemetry_packet",
+)
+
+
+@dataclass(frozen=True)
+class Token:
+    """A word of a command line and its 1-based column."""
+
+    text: str
+    col: int
+    quoted: bool = False
+
+
+def split_arguments(line: str, start_col: int = 1) -> list[Token]:
+    """Tokens of ``line``; ``start_col`` is the column of ``line[0]`` in its file.
+
+    Raises:
+        ValueError: for an unterminated quote (``args[1]`` is the 0-based index of the quote).
+    """
+    tokens: list[Token] = []
+    i, n = 0, len(line)
+    while i < n:
+        c = line[i]
+        if c.isspace() or c == ",":
+            i += 1
+            continue
+        if c == '"':
+            j, out = i + 1, []
+            while j < n and line[j] != '"':
+                if line[j] == "\\" and j + 1 < n:
+                    j += 1
+                out.append(line[j])
+                j += 1
+            if j >= n:
+                raise ValueError("unterminated string", i)
+            tokens.append(Token("".join(out), start_col + i, True))
+            i = j + 1
+            continue
+        j = i
+        while j < n and not (line[j].isspace() or line[j] == ","):
+            j += 1
+        tokens.append(Token(line[i:j], start_col + i))
+        i = j
+    return tokens
+
+
+_TRUE = {"true", "yes", "on", "1"}
+_FALSE = {"false", "no", "off", "0"}
+
+
+@functools.cache
+def _adapter(annotation: Any) -> pydantic.TypeAdapter[Any]:
+    return pydantic.TypeAdapter(annotation)
+
+
+def convert_argument(arg: Arg, text: str) -> Any:
+    """``text`` as a value of ``arg``'s type.
+
+    Raises:
+        ValueError: with a message saying what was expected.
+    """
+    t = fw_type_of(arg.type)
+    py = base_type(arg.type)
+    value: Any
+    if isinstance(py, type) and issubclass(py, enum.IntEnum):
+        member = py.__members__.get(text) or py.__members__.get(text.upper())
+        if member is None:
+            try:
+                member = py(int(text, 0))
+            except ValueError:
+                names = ", ".join(py.__members__)
+                raise ValueError(f"{arg.name} must be one of {names}, not {text!r}") from None
+        return member
+    if t.is_string:
+        value = text
+    elif t.name == "bool":
+        low = text.lower()
+        if low not in _TRUE | _FALSE:
+            raise ValueError(f"{arg.name} must be true or false, not {text!r}")
+        return low in _TRUE
+    elif t.name.startswith("F"):
+        try:
+            value = float(text)
+        except ValueError:
+            raise ValueError(f"{arg.name} must be a number ({t.name}), not {text!r}") from None
+    else:
+        try:
+            value = int(text, 0)
+        except ValueError:
+            raise ValueError(f"{arg.name} must be an integer ({t.name}), not {text!r}") from None
+    try:
+        return _adapter(arg.type).validate_python(value)
+    except pydantic.ValidationError as exc:
+        msg = exc.errors()[0]["msg"]
+        raise ValueError(f"{arg.name} ({arg.type_name}): {msg[0].lower()}{msg[1:]}") from None
+
+
+def encode_args(command: CommandDef, values: Sequence[Any]) -> bytes:
+    return b"".join(serialize(a.type, v) for a, v in zip(command.args, values, strict=True))
+
+
+def decode_args(args: Sequence[Arg], data: bytes, offset: int = 0) -> tuple[tuple[Any, ...], int]:
+    values = []
+    for a in args:
+        value, offset = deserialize(a.type, data, offset)
+        values.append(value)
+    return tuple(values), offset
+
+
+# ---------------------------------------------------------------------- downlink records
+def event_packet(dictionary: Dictionary, record: EventRecord) -> bytes:
+    """The LOG packet of an event record (its arguments serialized by the dictionary's types)."""
+    definition = dictionary.event_ids.get(record.id)
+    if definition is None:
+        raise PacketError(f"event id {record.id:#x} ({record.qualified_name}) is not in the dictionary")
+    body = b"".join(serialize(a.type, v) for a, v in zip(definition.args, record.args, strict=True))
+    return encode_event(record.id, record.time, body)
+
+
+def telemetry_packet(dictionary: Dictionary, record: TlmRecord) -> bytes:
+    definition = dictionary.channel_ids.get(record.id)
+    if definition is None:
+        raise PacketError(f"channel id {record.id:#x} ({record.qualified_name}) is not in the dictionary")
+    return encode_telemetry(record.id, record.time, serialize(definition.type, record.value))
+
+
+def decode_event(dictionary: Dictionary, packet: EventPacket) -> EventRecord:
+    """An event record from a LOG packet, with its text formatted as the runtime formats it."""
+    definition = dictionary.event_ids.get(packet.id)
+    if definition is None:
+        raise PacketError(f"unknown event id {packet.id:#x}")
+    try:
+        args, _ = decode_args(definition.args, packet.args)
+    except ValueError as exc:
+        raise PacketError(f"event {definition.name}: {exc}") from None
+    spec = EventSpec(definition.short_name, definition.severity, definition.format, ())
+    return EventRecord(
+        packet.id, definition.instance, definition.short_name, definition.severity, packet.time, args, spec.text(args)
+    )
+
+
+_ID = struct.Struct(">I")
+
+
+def decode_telemetry(dictionary: Dictionary, packet: TelemetryPacket) -> list[TlmRecord]:
+    """Every ``[id][time][value]`` triple of a TELEM packet."""
+    body = packet.body
+    records: list[TlmRecord] = []
+    offset = 0
+    while offset < len(body):
+        if len(body) - offset < 4 + TIME_SIZE:
+            raise PacketError(f"telemetry packet truncated at byte {offset + 2}")
+        (ident,) = _ID.unpack_from(body, offset)
+        definition = dictionary.channel_ids.get(ident)
+        if definition is None:
+            raise PacketError(f"unknown channel id {ident:#x}")
+        time = decode_time(body, offset + 4)
+        try:
+            value, offset = deserialize(definition.type, body, offset + 4 + TIME_SIZE)
+        except ValueError as exc:
+            raise PacketError(f"channel {definition.name}: {exc}") from None
+        records.append(TlmRecord(ident, definition.instance, definition.short_name, time, value))
+    return records

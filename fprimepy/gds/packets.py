@@ -1,0 +1,134 @@
+"""F Prime ground packets (v4): descriptors, the 11-byte ``Fw::Time``, and the packet payloads.
+
+All big-endian (fprime-gds 4.4.1 ``encoders/cmd_encoder.py``, ``decoders/event_decoder.py``,
+``ch_decoder.py``, ``models/serialize/time_type.py``)::
+
+    Command   : [desc=0 : U16][opcode : U32][arg1][arg2]...
+    Event     : [desc=2 : U16][event id : U32][Fw::Time][arg1][arg2]...
+    Telemetry : [desc=1 : U16]{[chan id : U32][Fw::Time][value]}+
+    Fw::Time  : [timeBase : U16][timeContext : U8][seconds : U32][useconds : U32]   (11 bytes)
+"""
+
+from __future__ import annotations
+
+import enum
+import struct
+from dataclasses import dataclass
+
+from fprimepy.core.fw import Time
+
+__all__ = (
+    "TIME_SIZE",
+    "CommandPacket",
+    "EventPacket",
+    "Packet",
+    "PacketError",
+    "PacketType",
+    "TelemetryPacket",
+    "decode_packet",
+    "decode_time",
+    "encode_command",
+    "encode_event",
+    "encode_telemetry",
+    "encode_time",
+)
+
+
+class PacketType(enum.IntEnum):
+    """``ComCfg.Apid``: the packet descriptor (``FwPacketDescriptorType``, U16 in F Prime v4)."""
+
+    FW_PACKET_COMMAND = 0
+    FW_PACKET_TELEM = 1
+    FW_PACKET_LOG = 2
+    FW_PACKET_FILE = 3
+    FW_PACKET_PACKETIZED_TLM = 4
+    FW_PACKET_DP = 5
+    FW_PACKET_IDLE = 6
+    FW_PACKET_PARAM = 7
+    FW_PACKET_HAND = 0xFE
+    FW_PACKET_UNKNOWN = 0xFF
+    SPP_IDLE_PACKET = 0x7FF
+
+
+class PacketError(ValueError):
+    """A packet could not be decoded (too short, unknown descriptor)."""
+
+
+_TIME = struct.Struct(">HBII")
+_DESC = struct.Struct(">H")
+_DESC_ID = struct.Struct(">HI")
+_ID = struct.Struct(">I")
+TIME_SIZE = _TIME.size  # 11
+
+
+def encode_time(t: Time) -> bytes:
+    return _TIME.pack(t.base, t.context, t.seconds, t.useconds)
+
+
+def decode_time(data: bytes, offset: int = 0) -> Time:
+    try:
+        base, context, seconds, useconds = _TIME.unpack_from(data, offset)
+    except struct.error as exc:
+        raise PacketError(f"time tag truncated at byte {offset}") from exc
+    return Time(seconds, useconds, base, context)
+
+
+def encode_command(opcode: int, args: bytes = b"") -> bytes:
+    return _DESC_ID.pack(PacketType.FW_PACKET_COMMAND, opcode) + args
+
+
+def encode_event(event_id: int, time: Time, args: bytes = b"") -> bytes:
+    return _DESC_ID.pack(PacketType.FW_PACKET_LOG, event_id) + encode_time(time) + args
+
+
+def encode_telemetry(channel_id: int, time: Time, value: bytes) -> bytes:
+    """One ``[id][time][value]`` triple (F Prime's TlmChan may pack several in one packet)."""
+    return _DESC_ID.pack(PacketType.FW_PACKET_TELEM, channel_id) + encode_time(time) + value
+
+
+@dataclass(frozen=True)
+class CommandPacket:
+    opcode: int
+    args: bytes
+
+
+@dataclass(frozen=True)
+class EventPacket:
+    id: int
+    time: Time
+    args: bytes
+
+
+@dataclass(frozen=True)
+class TelemetryPacket:
+    """The body after the descriptor: ``[id][time][value]`` triples, decoded with the dictionary."""
+
+    body: bytes
+
+
+Packet = CommandPacket | EventPacket | TelemetryPacket
+
+
+def decode_packet(data: bytes) -> Packet:
+    """The packet in ``data`` (its descriptor first).
+
+    Raises:
+        PacketError: for a truncated packet or a descriptor other than command, event, telemetry.
+    """
+    if len(data) < _DESC.size:
+        raise PacketError(f"packet of {len(data)} bytes has no descriptor")
+    (desc,) = _DESC.unpack_from(data)
+    if desc == PacketType.FW_PACKET_TELEM:
+        return TelemetryPacket(data[2:])
+    if len(data) < _DESC_ID.size:
+        raise PacketError(f"packet of {len(data)} bytes is too short for descriptor {desc}")
+    (ident,) = _ID.unpack_from(data, 2)
+    if desc == PacketType.FW_PACKET_COMMAND:
+        return CommandPacket(ident, data[6:])
+    if desc == PacketType.FW_PACKET_LOG:
+        return EventPacket(ident, decode_time(data, 6), data[6 + TIME_SIZE :])
+    try:
+        name = PacketType(desc).name
+    except ValueError:
+        name = f"unknown descriptor {desc:#x}"
+    raise PacketError(f"packet type {name} is not handled")
