@@ -9,6 +9,7 @@ next state (``Origin(kind="region")``; for one-hot: exactly one region).
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 from fprimepy.errors import InputError, Location
@@ -21,7 +22,7 @@ from fprimepy.spec.groups import expand_sentences, walk
 from fprimepy.spec.lowering import SentenceLowering, Vocabulary
 from fprimepy.spec.ltl_lowering import lower_gr1, lower_raw_ltl
 from fprimepy.spec.map_regions import decompose_project, locatives
-from fprimepy.spec.parser import parse_sentence, sentence_lines
+from fprimepy.spec.parser import keywords, parse_sentence, sentence_lines
 from fprimepy.spec.project import Project, load_project
 from fprimepy.spec.regions import Regions
 
@@ -106,12 +107,52 @@ def compile_project(project: Project) -> CompiledSpec:
             "supported; rewrite the sentences in structured English",
             Location(project.file),
         )
+    check_names(project)
     parsed = _parse(project) if parser == "structured" else []
     decomposition: Any | None = None
     regions: Regions | None = None
     if project.map_path is not None:
         decomposition, regions = decompose_project(project, locatives(walk(tuple(parsed))))
     return lower_project(project, regions, decomposition, parsed)
+
+
+def check_names(project: Project, regions: Regions | None = None) -> None:
+    """Every proposition name is declared once, is not a keyword and is not a region name.
+
+    Raises:
+        InputError: naming the project file and the clashing name.
+    """
+    seen: dict[str, str] = {}
+    reserved = keywords() if project.options.parser == "structured" else frozenset()
+    for kind, names in (
+        ("sensor", project.sensors),
+        ("action", project.action_names),
+        ("custom", project.customs),
+    ):
+        for name in names:
+            if name in seen:
+                raise InputError(
+                    f"{name!r} is declared twice (as a {seen[name]} and as a {kind})",
+                    Location(project.file),
+                )
+            if name.lower() in reserved:
+                raise InputError(
+                    f"the {kind} {name!r} is a keyword of structured English; rename it",
+                    Location(project.file),
+                )
+            seen[name] = kind
+    if regions is not None:
+        for name in regions.names:
+            if name in seen:
+                raise InputError(
+                    f"{name!r} is both a {seen[name]} and a region of the map; rename one",
+                    Location(project.file),
+                )
+            if name.lower() in reserved:
+                raise InputError(
+                    f"the region {name!r} is a keyword of structured English; rename it",
+                    Location(project.file),
+                )
 
 
 def _shown(project: Project) -> str | None:
@@ -145,6 +186,7 @@ def lower_project(
     sentences over a hand-made set of pieces.
     """
     parser = project.options.parser
+    check_names(project, regions)
     if parsed is None:
         parsed = _parse(project) if parser == "structured" else []
     vocabulary = Vocabulary(
@@ -227,6 +269,6 @@ def _add_region_constraints(parts: dict[Part, list[Conjunct]], regions: Regions)
         )
 
 
-def compile_path(path: str) -> CompiledSpec:
+def compile_path(path: str | os.PathLike[str]) -> CompiledSpec:
     """:func:`compile_project` of :func:`~fprimepy.spec.project.load_project` ``(path)``."""
     return compile_project(load_project(path))

@@ -19,13 +19,27 @@ from lark import Token, Transformer, v_args
 from fprimepy.errors import InputError, Location
 from fprimepy.spec import ast
 
-__all__ = ("SpecLine", "parse_sentence", "parse_structured", "sentence_lines", "spec_lines")
+__all__ = (
+    "SpecLine",
+    "keywords",
+    "parse_sentence", "parse_structured", "sentence_lines", "spec_lines")
 
 
 @functools.cache
 def _parser() -> lark.Lark:
     grammar = resources.files("fprimepy.spec").joinpath("structured_english.lark").read_text()
     return lark.Lark(grammar, parser="earley", lexer="basic", propagate_positions=True)
+
+
+@functools.cache
+def keywords() -> frozenset[str]:
+    """The reserved words of the grammar (case-insensitive): they cannot name propositions."""
+    words = set()
+    for terminal in _parser().terminals:
+        pattern = terminal.pattern
+        if pattern.type == "str" and pattern.value.isalpha():
+            words.add(pattern.value.lower())
+    return frozenset(words)
 
 
 class SpecLine:

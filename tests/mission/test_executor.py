@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from fprimepy import CmdResponse, EventRecord
-from fprimepy.logic import Not, Var
+from fprimepy.logic import Implies, Next, Not, Var
 from fprimepy.topology import Deployment, load_topology
 
 from components.mission import Assumption
@@ -64,7 +64,9 @@ async def test_environment_change_is_handled_when_it_arrives_not_at_the_next_wak
 
 
 async def test_unmatched_environment_raises_the_violated_assumption_and_holds(tmp_path: Path) -> None:
-    assumption = Assumption("if you are in r2 then the enemy never comes", Not(Var("enemy")))
+    assumption = Assumption(
+        "if you are in r2 then the enemy never comes", Implies(Var("bit0"), Not(Next(Var("enemy"))))
+    )
     dep, seen = deployment(tmp_path, automaton=patrol(strict=True), assumptions=[assumption])
     async with dep.running():
         await dep.command("simManager.START")
