@@ -116,6 +116,10 @@ def compile_project(project: Project) -> CompiledSpec:
     return lower_project(project, regions, decomposition, parsed)
 
 
+def _a(noun: str) -> str:
+    return f"an {noun}" if noun[0] in "aeiou" else f"a {noun}"
+
+
 def check_names(project: Project, regions: Regions | None = None) -> None:
     """Every proposition name is declared once, is not a keyword and is not a region name.
 
@@ -132,7 +136,7 @@ def check_names(project: Project, regions: Regions | None = None) -> None:
         for name in names:
             if name in seen:
                 raise InputError(
-                    f"{name!r} is declared twice (as a {seen[name]} and as a {kind})",
+                    f"{name!r} is declared twice (as {_a(seen[name])} and as {_a(kind)})",
                     Location(project.file),
                 )
             if name.lower() in reserved:
@@ -145,7 +149,7 @@ def check_names(project: Project, regions: Regions | None = None) -> None:
         for name in regions.names:
             if name in seen:
                 raise InputError(
-                    f"{name!r} is both a {seen[name]} and a region of the map; rename one",
+                    f"{name!r} is both {_a(seen[name])} and a region of the map; rename one",
                     Location(project.file),
                 )
             if name.lower() in reserved:

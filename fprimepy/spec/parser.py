@@ -22,7 +22,11 @@ from fprimepy.spec import ast
 __all__ = (
     "SpecLine",
     "keywords",
-    "parse_sentence", "parse_structured", "sentence_lines", "spec_lines")
+    "parse_sentence",
+    "parse_structured",
+    "sentence_lines",
+    "spec_lines",
+)
 
 
 @functools.cache

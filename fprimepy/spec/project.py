@@ -371,6 +371,10 @@ def _gr1(doc: _Yaml) -> dict[str, tuple[tuple[str, int, int], ...]]:
     return parts
 
 
+def _a(noun: str) -> str:
+    return f"an {noun}" if noun[0] in "aeiou" else f"a {noun}"
+
+
 def _from_yaml(path: Path) -> Project:
     doc = _Yaml(path)
     unknown = set(doc.data) - _PROJECT_KEYS

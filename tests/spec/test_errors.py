@@ -125,3 +125,19 @@ def test_cli_exit_code_2_and_nothing_written(
         "   ^",
     ]
     assert main(["spec", "check", str(path)]) == 2
+
+
+def test_proposition_named_like_a_keyword_is_refused(make_project: Callable[..., Path]) -> None:
+    project = "name: k\nsensors: [visit]\nmap: map.yaml\nspecification: spec.txt\n"
+    path = make_project("Visit r1\n", project)
+    with pytest.raises(InputError) as info:
+        compile_path(str(path))
+    assert info.value.message == "the sensor 'visit' is a keyword of structured English; rename it"
+
+
+def test_proposition_named_like_a_region_is_refused(make_project: Callable[..., Path]) -> None:
+    project = "name: k\nactions: [r2]\nmap: map.yaml\nspecification: spec.txt\n"
+    path = make_project("Visit r1\n", project)
+    with pytest.raises(InputError) as info:
+        compile_path(str(path))
+    assert info.value.message == "'r2' is both an action and a region of the map; rename one"

@@ -224,3 +224,25 @@ def test_counterstrategy_of_unsynth_counter_wins_every_play() -> None:
     for s, t in graph.edges:
         if evaluate(goal, values[t]):
             assert component[s] != component[t]
+
+
+def test_replay_accepts_the_maps_region_names() -> None:
+    compiled = compile_path(str(UNSYNTH / "unsynth_counter.spec"))
+    assert compiled.decomposition is not None
+    mapping = compiled.decomposition.mapping
+    feed: Iterator[str] = iter(["region=kitchn", "region=porch", "quit"])
+    console = Console(file=io.StringIO(), width=300, color_system=None)
+    code = explain(
+        compiled.game,
+        semantics="robotics",
+        console=console,
+        read=lambda _: next(feed),
+        region_names=mapping,
+    )
+    assert code == 3
+    out = console.file.getvalue()  # type: ignore[attr-defined]
+    deck = mapping["deck"][0]
+    assert f"robot region={deck} (deck) radio=0" in out
+    assert "Invalid input: unknown region 'kitchn' (did you mean 'kitchen'?)" in out
+    # the porch is not next to the deck
+    assert "Invalid move because it violates: [topology] from " in out

@@ -9,7 +9,7 @@ robot has no allowed move left, the game ends with "Checkmate: no possible syste
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 
 from rich.console import Console
 
@@ -38,13 +38,41 @@ Valuation = dict[str, bool]
 
 
 class _Board:
-    """How the game's values are shown and typed."""
+    """How the game's values are shown and typed.
 
-    def __init__(self, game: GR1Game) -> None:
+    ``region_names`` maps the user's region names to the pieces of the decomposed map (LTLMoP's
+    RegionMapping): a name made of one piece can be typed instead of the piece, and pieces are
+    shown with the names they belong to.
+    """
+
+    def __init__(self, game: GR1Game, region_names: Mapping[str, Sequence[str]]) -> None:
         self.game = game
         self.enc: RegionEncoding | None = game.region_encoding
         self.bits = set(self.enc.bits) if self.enc is not None else set()
         self.props = [v for v in game.sys_vars if v not in self.bits]
+        self.aliases = {name: tuple(pieces) for name, pieces in region_names.items() if pieces}
+        self.names_of: dict[str, list[str]] = {}
+        for name, pieces in self.aliases.items():
+            for piece in pieces:
+                self.names_of.setdefault(piece, []).append(name)
+
+    def region_text(self, values: Valuation) -> str:
+        assert self.enc is not None
+        piece = self.enc.region_of(values)
+        names = [n for n in self.names_of.get(piece or "", []) if n != piece]
+        return f"region={piece}" + (f" ({'/'.join(names)})" if names else "")
+
+    def region_values(self, raw: str) -> Valuation | str:
+        assert self.enc is not None
+        if raw in self.enc.regions:
+            return self.enc.valuation_of(raw)
+        pieces = self.aliases.get(raw)
+        if pieces is not None and len(pieces) == 1:
+            return self.enc.valuation_of(pieces[0])
+        if pieces is not None:
+            return f"region {raw!r} is split into {', '.join(pieces)}: name one of them"
+        choices = [*self.enc.regions, *self.aliases]
+        return f"unknown region {raw!r}{_hint(raw, choices)}"
 
     def env_text(self, values: Valuation) -> str:
         return " ".join(f"{v}={int(values[v])}" for v in self.game.env_vars) or "(no sensors)"
@@ -52,7 +80,7 @@ class _Board:
     def sys_text(self, values: Valuation) -> str:
         parts = []
         if self.enc is not None:
-            parts.append(f"region={self.enc.region_of(values)}")
+            parts.append(self.region_text(values))
         parts += [f"{v}={int(values[v])}" for v in self.props]
         return " ".join(parts) or "(no outputs)"
 
@@ -65,9 +93,10 @@ class _Board:
             if not sep:
                 return f"expected name=value, got {token!r}"
             if name == "region" and self.enc is not None:
-                if raw not in self.enc.regions:
-                    return f"unknown region {raw!r}{_hint(raw, self.enc.regions)}"
-                values.update(self.enc.valuation_of(raw))
+                region = self.region_values(raw)
+                if isinstance(region, str):
+                    return region
+                values.update(region)
                 continue
             if name not in self.props:
                 if name in self.game.env_vars:
@@ -93,9 +122,10 @@ class _Replay:
         read: Callable[[str], str],
         *,
         safety_only: bool,
+        region_names: Mapping[str, Sequence[str]],
     ) -> None:
         self.game, self.cs, self.console, self.read = game, cs, console, read
-        self.board = _Board(game)
+        self.board = _Board(game, region_names)
         self.safety_only = safety_only
 
     def say(self, text: str) -> None:
@@ -174,8 +204,12 @@ def explain(
     console: Console | None = None,
     read: Callable[[str], str] = input,
     backend: str | None = None,
+    region_names: Mapping[str, Sequence[str]] | None = None,
 ) -> int:
     """Print the diagnosis, then let the user play the robot against the counterstrategy.
+
+    ``region_names`` (e.g. ``CompiledSpec.decomposition.mapping``) lets the user type the map's
+    region names (``region=porch``) for the decomposed pieces.
 
     Returns 0 when the game is realizable (there is nothing to replay), else 3 (the exit code of a
     specification without a strategy) once the robot is checkmated or the user quits.
@@ -192,5 +226,12 @@ def explain(
     if not starts:  # pragma: no cover - the game is unrealizable, so the environment wins somewhere
         out.print("No initial state is won by the environment.", markup=False)
         return EXIT_NO_STRATEGY
-    replay = _Replay(game, cs, out, read, safety_only=diagnosis.cause != "livelock")
+    replay = _Replay(
+        game,
+        cs,
+        out,
+        read,
+        safety_only=diagnosis.cause != "livelock",
+        region_names=region_names or {},
+    )
     return replay.run(starts[0])

@@ -1,0 +1,225 @@
+"""What a console, a sequence or a script talks to: a deployment in this process, or one across
+the ground link.
+
+Both kinds offer the same :class:`Ground` interface: the dictionary, event and telemetry
+subscriptions, ``await ground.command(name, values)`` returning the command's response, and the
+deployment's time. Over the link the response is read from the dispatcher's events, as F Prime's
+ground system does: ``OpCodeCompleted`` (OK), ``OpCodeError`` (its error code) or
+``InvalidCommand`` (INVALID_OPCODE), for the oldest outstanding command with that opcode.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import time
+from collections import deque
+from collections.abc import Callable, Sequence
+from typing import Any, Protocol
+
+from fprimepy.core.fw import CmdResponse, EventRecord, TlmRecord
+from fprimepy.gds.codec import decode_event, decode_telemetry, encode_args
+from fprimepy.gds.dictionary import CommandDef, Dictionary
+from fprimepy.gds.framing import make_framing
+from fprimepy.gds.link import PacketStream
+from fprimepy.gds.packets import (
+    EventPacket,
+    PacketError,
+    TelemetryPacket,
+    decode_packet,
+    encode_command,
+)
+
+__all__ = ("Ground", "LocalGround", "RemoteGround", "ResponseTracker")
+
+EventCallback = Callable[[EventRecord], None]
+TlmCallback = Callable[[TlmRecord], None]
+
+
+class Ground(Protocol):
+    """A deployment as the ground sees it."""
+
+    dictionary: Dictionary
+
+    def on_event(self, callback: EventCallback) -> None: ...
+
+    def on_telemetry(self, callback: TlmCallback) -> None: ...
+
+    async def command(self, name: str, values: Sequence[Any] = ()) -> CmdResponse:
+        """Send ``name`` with converted argument values; return its response."""
+
+    def now(self) -> float:
+        """The deployment's time in seconds (what time tags and absolute sequence times use)."""
+
+    async def sleep(self, seconds: float) -> None:
+        """Wait on the deployment's clock."""
+
+
+class ResponseTracker:
+    """Matches the dispatcher's completion events to the commands waiting for them."""
+
+    def __init__(self) -> None:
+        self._waiting: dict[int, deque[asyncio.Future[CmdResponse]]] = {}
+
+    def expect(self, opcode: int) -> asyncio.Future[CmdResponse]:
+        future: asyncio.Future[CmdResponse] = asyncio.get_running_loop().create_future()
+        self._waiting.setdefault(opcode, deque()).append(future)
+        return future
+
+    def forget(self, opcode: int, future: asyncio.Future[CmdResponse]) -> None:
+        waiting = self._waiting.get(opcode)
+        if waiting is not None and future in waiting:
+            waiting.remove(future)
+
+    def observe(self, record: EventRecord) -> None:
+        if record.name == "OpCodeCompleted" and record.args:
+            self._resolve(int(record.args[0]), CmdResponse.OK)
+        elif record.name == "OpCodeError" and len(record.args) >= 2:
+            self._resolve(int(record.args[0]), CmdResponse(int(record.args[1])))
+        elif record.name == "InvalidCommand" and record.args:
+            self._resolve(int(record.args[0]), CmdResponse.INVALID_OPCODE)
+
+    def _resolve(self, opcode: int, response: CmdResponse) -> None:
+        waiting = self._waiting.get(opcode)
+        while waiting:
+            future = waiting.popleft()
+            if not future.done():
+                future.set_result(response)
+                return
+
+
+class LocalGround:
+    """A deployment running in this process (``fprimepy gds TOPOLOGY``)."""
+
+    def __init__(self, deployment: Any, dictionary: Dictionary | None = None) -> None:
+        self.deployment = deployment
+        self.dictionary = dictionary or Dictionary.from_topology(deployment.topology)
+
+    def on_event(self, callback: EventCallback) -> None:
+        self.deployment.on_event(callback)
+
+    def on_telemetry(self, callback: TlmCallback) -> None:
+        store = self.deployment.pattern_target("telemetry")
+        subscribe = getattr(store, "subscribe", None)
+        if subscribe is not None:
+            subscribe(callback)
+
+    async def command(self, name: str, values: Sequence[Any] = ()) -> CmdResponse:
+        definition = self.dictionary.command(name)
+        return await self.send_encoded(definition, encode_args(definition, values))
+
+    async def send_encoded(self, definition: CommandDef, args: bytes) -> CmdResponse:
+        response: CmdResponse = await self.deployment.command(definition.opcode, args)
+        return response
+
+    def now(self) -> float:
+        source = self.deployment.pattern_target("time")
+        get = getattr(source, "timeGetPort", None)
+        if get is not None:
+            return float(get(0))
+        now: float = self.deployment.clock.now()
+        return now
+
+    async def sleep(self, seconds: float) -> None:
+        await self.deployment.clock.sleep(seconds)
+
+
+class RemoteGround:
+    """A deployment across the ground link (``fprimepy run --serve``), F Prime framing."""
+
+    def __init__(self, dictionary: Dictionary, *, framing: str = "fprime") -> None:
+        self.dictionary = dictionary
+        self.framing_name = framing
+        self.tracker = ResponseTracker()
+        self._events: list[EventCallback] = [self.tracker.observe]
+        self._telemetry: list[TlmCallback] = []
+        self._stream: PacketStream | None = None
+        self._reader_task: asyncio.Task[None] | None = None
+        self.bad_packets = 0
+        self.closed = asyncio.Event()
+
+    async def connect(self, host: str, port: int, *, timeout: float = 5.0) -> None:
+        """Connect to a serving deployment.
+
+        Raises:
+            ConnectionError: if nothing answers at ``host:port`` within ``timeout`` seconds.
+        """
+        try:
+            reader, writer = await asyncio.wait_for(asyncio.open_connection(host, port), timeout)
+        except (OSError, asyncio.TimeoutError) as exc:
+            raise ConnectionError(f"cannot connect to {host}:{port}: {exc or 'timed out'}") from None
+        self._stream = PacketStream(reader, writer, make_framing(self.framing_name, "ground"))
+        self._stream.start()
+        self._reader_task = asyncio.get_running_loop().create_task(self._read())
+
+    async def _read(self) -> None:
+        assert self._stream is not None
+        try:
+            async for packet in self._stream.packets():
+                self._downlink(packet)
+        finally:
+            self.closed.set()
+
+    def _downlink(self, packet: bytes) -> None:
+        try:
+            decoded = decode_packet(packet)
+            if isinstance(decoded, EventPacket):
+                record = decode_event(self.dictionary, decoded)
+                for callback in self._events:
+                    callback(record)
+            elif isinstance(decoded, TelemetryPacket):
+                for tlm in decode_telemetry(self.dictionary, decoded):
+                    for tcb in self._telemetry:
+                        tcb(tlm)
+            else:
+                self.bad_packets += 1
+        except PacketError:
+            self.bad_packets += 1
+
+    def on_event(self, callback: EventCallback) -> None:
+        self._events.append(callback)
+
+    def on_telemetry(self, callback: TlmCallback) -> None:
+        self._telemetry.append(callback)
+
+    def send(self, definition: CommandDef, args: bytes) -> None:
+        """Uplink one command without waiting for its response."""
+        if self._stream is None:
+            raise ConnectionError("not connected")
+        self._stream.send(encode_command(definition.opcode, args))
+
+    async def command(
+        self, name: str, values: Sequence[Any] = (), *, timeout: float = 10.0
+    ) -> CmdResponse:
+        definition = self.dictionary.command(name)
+        return await self.send_encoded(definition, encode_args(definition, values), timeout=timeout)
+
+    async def send_encoded(
+        self, definition: CommandDef, args: bytes, *, timeout: float = 10.0
+    ) -> CmdResponse:
+        """Send and wait for the dispatcher's verdict.
+
+        Raises:
+            TimeoutError: if no completion event arrives within ``timeout`` seconds.
+        """
+        future = self.tracker.expect(definition.opcode)
+        self.send(definition, args)
+        try:
+            return await asyncio.wait_for(asyncio.shield(future), timeout)
+        except asyncio.TimeoutError:
+            self.tracker.forget(definition.opcode, future)
+            raise TimeoutError(f"no response to {definition.name} within {timeout} s") from None
+
+    def now(self) -> float:
+        return time.time()
+
+    async def sleep(self, seconds: float) -> None:
+        await asyncio.sleep(seconds)
+
+    async def close(self) -> None:
+        if self._stream is not None:
+            await self._stream.close()
+        if self._reader_task is not None:
+            self._reader_task.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._reader_task
