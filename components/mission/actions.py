@@ -207,6 +207,8 @@ class MoveAction(PassiveComponent):
     @guarded_input(Move)
     def moveIn(self, index: int, flag: int, region: str) -> bool:
         if flag == ACT_START:
+            if self.region is None:
+                self.region = region  # the first target is where the robot was placed
             if self._moving and self.target == region:
                 return True
             self._cancel()

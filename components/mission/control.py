@@ -34,6 +34,18 @@ class SimManager(PassiveComponent):
 
     simControlOut = output(SimControl, size=MAX_ROBOTS)
 
+    def __init__(self, name: str, *, autostart: float | None = None, **kwargs: Any) -> None:
+        super().__init__(name, **kwargs)
+        self.autostart = autostart
+
+    def on_start(self) -> None:
+        if self.autostart is not None:
+            self.spawn(self._start_later(self.autostart), name="autostart")
+
+    async def _start_later(self, delay: float) -> None:
+        await self.clock.sleep(delay)
+        self._broadcast(CTRL_START)
+
     def _broadcast(self, control: int) -> None:
         for i in range(len(self.simControlOut)):
             if self.simControlOut.is_connected(i):

@@ -217,7 +217,7 @@ class Executor(ActiveComponent):
     @async_input(EnvSet, priority=10)
     def envSetIn(self, index: int, sensor: str, value: bool) -> None:
         if sensor not in self.sensed:
-            raise ValueError(f"{self.name}: unknown sensor {sensor!r} (sensors: {', '.join(self.sensed)})")
+            return  # another robot's sensor: the EnvManager broadcasts to every executor
         if self.sensed[sensor] == value:
             return
         self.sensed[sensor] = value

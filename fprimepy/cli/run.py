@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         help="run on a virtual clock, as fast as possible (simulations)",
     )
     p.add_argument("--quiet", action="store_true", help="do not print events")
+    from fprimepy.gds.runoptions import add_ground_options
+
+    add_ground_options(p)
     p.set_defaults(func=_run)
 
 
@@ -72,8 +75,10 @@ def _run(args: argparse.Namespace) -> int:
         loop = asyncio.get_running_loop()
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.add_signal_handler(sig, deployment.stop)
+        from fprimepy.gds.runoptions import run_with_ground
+
         try:
-            await deployment.run(args.duration)
+            await run_with_ground(deployment, args, deployment.run(args.duration), console)
         finally:
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.remove_signal_handler(sig)

@@ -32,7 +32,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "files",
         nargs="+",
         metavar="FILE",
-        help="SPEC STRATEGY (SPEC: an LTLMoP .spec, a .slugsin or a .json game), "
+        help="SPEC STRATEGY (SPEC: a specification .spec or .yaml, a .slugsin or a .json game), "
         "or only STRATEGY with --slugsin",
     )
     p.add_argument("--slugsin", metavar="FILE", help="read the game from this .slugsin file")

@@ -125,9 +125,9 @@ def _sig(names: list[str]) -> str:
 def _enum_from_name(annotation: Any, value: Any) -> Any:
     py = base_type(annotation)
     if isinstance(py, type) and issubclass(py, enum.Enum) and isinstance(value, str):
-        member = py.__members__.get(value) or py.__members__.get(value.upper())
-        if member is not None:
-            return member
+        for key in (value, value.upper()):
+            if key in py.__members__:
+                return py.__members__[key]
     return value
 
 

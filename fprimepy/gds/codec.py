@@ -33,6 +33,7 @@ from fprimepy.gds.packets import (
 __all__ = (
     "Token",
     "convert_argument",
+    "convert_values",
     "decode_args",
     "decode_event",
     "decode_telemetry",
@@ -136,8 +137,33 @@ def convert_argument(arg: Arg, text: str) -> Any:
         raise ValueError(f"{arg.name} ({arg.type_name}): {msg[0].lower()}{msg[1:]}") from None
 
 
+def convert_values(command: CommandDef, values: Sequence[Any]) -> list[Any]:
+    """Values for ``command``'s arguments: text converted, everything validated.
+
+    Raises:
+        ValueError: for the wrong number of values or a value that does not fit its type.
+    """
+    if len(values) != len(command.args):
+        raise ValueError(
+            f"{command.name} takes {len(command.args)} argument(s), got {len(values)}: "
+            f"{command.signature}"
+        )
+    out = []
+    for arg, value in zip(command.args, values, strict=True):
+        if isinstance(value, str):
+            out.append(convert_argument(arg, value))
+            continue
+        try:
+            out.append(_adapter(arg.type).validate_python(value))
+        except pydantic.ValidationError as exc:
+            raise ValueError(f"{arg.name} ({arg.type_name}): {exc.errors()[0]['msg']}") from None
+    return out
+
+
 def encode_args(command: CommandDef, values: Sequence[Any]) -> bytes:
-    return b"".join(serialize(a.type, v) for a, v in zip(command.args, values, strict=True))
+    """The serialized arguments (text converted and values validated first, see :func:`convert_values`)."""
+    converted = convert_values(command, values)
+    return b"".join(serialize(a.type, v) for a, v in zip(command.args, converted, strict=True))
 
 
 def decode_args(args: Sequence[Arg], data: bytes, offset: int = 0) -> tuple[tuple[Any, ...], int]:

@@ -15,13 +15,13 @@ from fprimepy.spec.compile import (
 )
 from fprimepy.spec.json_game import game_to_json
 from fprimepy.spec.jtlv import game_to_ltl, game_to_smv, write_jtlv
+from fprimepy.spec.loading import load_project
 from fprimepy.spec.parser import parse_sentence, parse_structured
 from fprimepy.spec.project import (
     Action,
     Options,
     Project,
     SourceText,
-    load_project,
     project_to_yaml,
 )
 from fprimepy.spec.regions import Regions, make_encoding

@@ -120,6 +120,8 @@ class Quantified:
     quantifier: Literal["all", "any", "each"]
     group: str
     pos: Pos
+    #: where the group's name is written
+    group_pos: Pos | None = None
 
 
 @dataclass(frozen=True)
@@ -128,6 +130,7 @@ class Corresponding:
 
     group: str
     pos: Pos
+    group_pos: Pos | None = None
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,7 @@ next state (``Origin(kind="region")``; for one-hot: exactly one region).
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from typing import Any
 
 from fprimepy.errors import InputError, Location
@@ -19,11 +20,12 @@ from fprimepy.spec import ast
 from fprimepy.spec.compiled import CompiledSpec, SentenceInfo
 from fprimepy.spec.formulas import push_next
 from fprimepy.spec.groups import expand_sentences, walk
+from fprimepy.spec.loading import load_project
 from fprimepy.spec.lowering import SentenceLowering, Vocabulary
 from fprimepy.spec.ltl_lowering import lower_gr1, lower_raw_ltl
 from fprimepy.spec.map_regions import decompose_project, locatives
 from fprimepy.spec.parser import keywords, parse_sentence, sentence_lines
-from fprimepy.spec.project import Project, load_project
+from fprimepy.spec.project import Project
 from fprimepy.spec.regions import Regions
 
 __all__ = ("CompiledSpec", "SentenceInfo", "compile_path", "compile_project", "lower_project")
@@ -215,15 +217,21 @@ def lower_project(
     parts: dict[Part, list[Conjunct]] = {p: [] for p in PARTS}
     for info in infos:
         for part, formula in info.conjuncts:
-            _check_shape(part, formula, env_vars, info)
             if _nested_next(formula):
                 raise InputError(
                     "'next' inside 'next' is not GR(1)",
                     Location(info.file, info.line, 1),
                     source_line=info.text,
                 )
-            origin = Origin("sentence", info.file, info.line, info.text)
-            parts[part].append(Conjunct(push_next(formula), origin))
+            _check_shape(part, formula, env_vars, info)
+    infos = [
+        replace(info, conjuncts=tuple((p, push_next(f)) for p, f in info.conjuncts))
+        for info in infos
+    ]
+    for info in infos:
+        origin = Origin("sentence", info.file, info.line, info.text)
+        for part, formula in info.conjuncts:
+            parts[part].append(Conjunct(formula, origin))
     if regions is not None:
         _add_region_constraints(parts, regions)
     sys_vars = (*project.action_names, *project.customs, *internal)

@@ -137,13 +137,13 @@ def _expand_one(
     quantifiers = [n for n in nodes if isinstance(n, ast.Quantified)]
     corresponding = [n for n in nodes if isinstance(n, ast.Corresponding)]
     for c in corresponding:
-        table.members(c.group, c.pos, file, source)
+        table.members(c.group, c.group_pos or c.pos, file, source)
     # each G (or any G with "the corresponding"): copy the whole sentence.
     driver = next((q for q in quantifiers if q.quantifier == "each"), None)
     if driver is None and corresponding:
         driver = next((q for q in quantifiers if q.quantifier == "any"), None)
     if driver is not None:
-        members = table.members(driver.group, driver.pos, file, source)
+        members = table.members(driver.group, driver.group_pos or driver.pos, file, source)
         copies = []
         for index, member in enumerate(members):
 
@@ -151,7 +151,9 @@ def _expand_one(
                 if node == driver:
                     return member
                 if isinstance(node, ast.Corresponding):
-                    return table.corresponding(member, index, node.group, node.pos, file, source)
+                    return table.corresponding(
+                        member, index, node.group, node.group_pos or node.pos, file, source
+                    )
                 return None
 
             copies.append(_replace(sentence, fn))
@@ -167,7 +169,7 @@ def _expand_one(
     if requirement is not None:
         req_nodes = list(walk(requirement))
         for q in (n for n in req_nodes if isinstance(n, ast.Quantified)):
-            members = table.members(q.group, q.pos, file, source)
+            members = table.members(q.group, q.group_pos or q.pos, file, source)
             if q.quantifier == "all":
                 copies = [_replace(sentence, _swap(q, m)) for m in members]
                 return [s for c in copies for s in _expand_one(c, table, file, source)]
@@ -179,7 +181,7 @@ def _expand_one(
                     source_line=source,
                 )
     for q in quantifiers:
-        table.members(q.group, q.pos, file, source)
+        table.members(q.group, q.group_pos or q.pos, file, source)
     return [sentence]
 
 

@@ -144,11 +144,11 @@ class _ToAst(Transformer[Token, Any]):
     def quantified(self, meta: Any, children: list[Token]) -> ast.Quantified:
         word, group = children
         quantifier: Any = word.value.lower()
-        return ast.Quantified(quantifier, str(group), self._pos(meta))
+        return ast.Quantified(quantifier, str(group), self._pos(meta), self._tpos(group))
 
     @v_args(meta=True)
     def corresponding(self, meta: Any, children: list[Token]) -> ast.Corresponding:
-        return ast.Corresponding(str(children[-1]), self._pos(meta))
+        return ast.Corresponding(str(children[-1]), self._pos(meta), self._tpos(children[-1]))
 
     @v_args(meta=True)
     def near(self, meta: Any, children: list[Token]) -> ast.Near:

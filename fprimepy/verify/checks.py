@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import Literal
 
@@ -93,10 +93,24 @@ class _Checker:
         self.env_goals = [_Part.of((c,)) for c in game.env_liveness]
         self.sys_goals = [_Part.of((c,)) for c in game.sys_liveness]
         self.values: dict[StateId, dict[VarName, bool]] = {}
+        self.parent: dict[StateId, StateId | None] = {}
 
     # -- bookkeeping --------------------------------------------------------------------------
 
+    def trace_to(self, state: StateId) -> tuple[StateId, ...]:
+        """The breadth-first path from an initial state to ``state`` (empty if not reached)."""
+        if state not in self.parent:
+            return ()
+        path = [state]
+        step = self.parent[state]
+        while step is not None:
+            path.append(step)
+            step = self.parent[step]
+        return tuple(reversed(path))
+
     def report(self, problem: Problem) -> None:
+        if problem.states and not problem.trace and problem.kind != "variables":
+            problem = replace(problem, trace=self.trace_to(problem.states[0]))
         n = self.counts.get(problem.kind, 0) + 1
         self.counts[problem.kind] = n
         if n <= _MAX_PER_KIND:
@@ -222,6 +236,7 @@ class _Checker:
     def explore(self, initial: Sequence[StateId]) -> tuple[list[StateId], list[tuple[int, int]]]:
         """Reachable states and the transitions the environment's safety allows; safety checked."""
         seen = set(initial)
+        self.parent = dict.fromkeys(initial)
         order: list[StateId] = []
         edges: list[tuple[int, int]] = []
         queue = deque(initial)
@@ -245,6 +260,7 @@ class _Checker:
                     )
                 if t not in seen:
                     seen.add(t)
+                    self.parent[t] = s
                     queue.append(t)
         return order, edges
 

@@ -47,7 +47,8 @@ class Problem:
     ``states`` are the automaton states involved (for a transition: source then target; for a
     cycle: the strongly connected set of states); ``origin`` is the conjunct the problem is about
     (the violated safety sentence, the goal that is never reached), when there is one;
-    ``valuation`` is an example assignment (a missing environment move or initial valuation).
+    ``valuation`` is an example assignment (a missing environment move or initial valuation);
+    ``trace`` a shortest path of the automaton from an initial state to the first of ``states``.
     """
 
     kind: ProblemKind
@@ -55,11 +56,20 @@ class Problem:
     states: tuple[StateId, ...] = ()
     origin: Origin | None = None
     valuation: Mapping[VarName, bool] = field(default_factory=dict)
+    trace: tuple[StateId, ...] = ()
+
+    def trace_text(self) -> str:
+        """``reached by 0 -> 3 -> 5`` (empty when the problem is at an initial state)."""
+        if len(self.trace) < 2:
+            return ""
+        return "reached by " + " -> ".join(str(s) for s in self.trace)
 
     def __str__(self) -> str:
         text = f"{_TITLES[self.kind]}: {self.message}"
         if self.origin is not None:
             text += f"\n    {self.origin}"
+        if self.trace_text():
+            text += f"\n    {self.trace_text()}"
         return text
 
 
@@ -115,5 +125,7 @@ class VerificationReport:
             yield line
             if p.origin is not None:
                 yield Text(f"      {p.origin}", style="cyan")
+            if p.trace_text():
+                yield Text(f"      {p.trace_text()}", style="dim")
         for reason in self.unchecked:
             yield Text(f"  not checked: {reason}", style="yellow")

@@ -67,7 +67,7 @@ def test_any_in_a_safety_requirement_is_an_error(make_project: Callable[[str], P
 
 def test_undefined_group_suggests_a_defined_one(make_project: Callable[[str], Path]) -> None:
     error = _error(make_project, "Group rooms is r1, r2\nVisit all roomz\n")
-    assert _where(error) == (4, 7)
+    assert _where(error) == (4, 11)
     assert error.message == (
         "no group named 'roomz' is defined before this line (write 'Group roomz is ...' first); "
         "did you mean 'rooms'?"
@@ -76,7 +76,7 @@ def test_undefined_group_suggests_a_defined_one(make_project: Callable[[str], Pa
 
 def test_group_used_before_its_definition_is_undefined(make_project: Callable[[str], Path]) -> None:
     error = _error(make_project, "Visit all rooms\nGroup rooms is r1, r2\n")
-    assert _where(error) == (3, 7)
+    assert _where(error) == (3, 11)
     assert error.message.startswith("no group named 'rooms' is defined before this line")
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from fprimepy.logic.formula import Formula, Next, Not, Var, conj
+from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var, conj
 from fprimepy.logic.game import PARTS
 from fprimepy.spec import (
     compile_path,
@@ -36,8 +36,6 @@ SECTION_OF = {
 
 def test_prefix_notation_of_each_operator() -> None:
     a, b = Var("a"), Var("b")
-    from fprimepy.logic.formula import And, Iff, Implies, Or
-
     assert prefix(And((a, Not(b), Next(a)))) == "& a & ! b a'"
     assert prefix(Or((a, b))) == "| a b"
     assert prefix(Implies(a, Next(b))) == "| ! a b'"

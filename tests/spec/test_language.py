@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from fprimepy.logic.formula import And, Iff, Implies, Next, Not, Or, Var
+from fprimepy.logic.formula import And, Iff, Next, Or, Var
 from fprimepy.spec import ast, parse_sentence
 from tests.spec.speckit import LINE, compile_text, line_regions, reference, sentence_conjuncts
 
@@ -93,10 +93,36 @@ def test_each_memory_target_with_corresponding_region() -> None:
         "Group places is r1, r2\n"
         "Each tasks is set on carrying and the corresponding places and reset on person\n"
     )
-    got = sentence_conjuncts(compile_text(text))
-    assert len(got) == 8
-    assert ("sys_safety", Implies(Var("person"), Not(Next(Var("radio"))))) not in got
-    assert ("sys_safety", Implies(Next(Var("person")), Not(Next(Var("radio"))))) in got
+    r1, r2 = "(!s.bit0 & !s.bit1 & !s.bit2)", "(!s.bit0 & !s.bit1 & s.bit2)"
+
+    def memory(p: str, st: str) -> str:
+        return (
+            f"[]((({st}) & !next(e.person)) -> next(s.{p})) & [](next(e.person) -> !next(s.{p})) & "
+            f"[]((s.{p} & !next(e.person)) -> next(s.{p})) & "
+            f"[]((!s.{p} & !({st})) -> !next(s.{p}))"
+        )
+
+    assert sentence_conjuncts(compile_text(text)) == reference(
+        "sys_safety", memory("pick_up", f"s.carrying & {r1}")
+    ) | reference("sys_safety", memory("radio", f"s.carrying & {r2}"))
+
+
+def test_group_members_empty_is_ignored_and_are_works_like_is() -> None:
+    assert sentence_conjuncts(
+        compile_text("Group spots are r1, empty, r2\nVisit all spots")
+    ) == sentence_conjuncts(compile_text("Visit r1\nVisit r2"))
+
+
+def test_toggled_when_is_toggled_on() -> None:
+    assert sentence_conjuncts(compile_text("carrying is toggled when person")) == (
+        sentence_conjuncts(compile_text("carrying is toggled on person"))
+    )
+
+
+def test_comma_before_then_is_accepted() -> None:
+    assert sentence_conjuncts(compile_text("If you are sensing fire, then do radio")) == (
+        sentence_conjuncts(compile_text("If you are sensing fire then do radio"))
+    )
 
 
 def test_plural_group_name_also_defines_the_singular() -> None:

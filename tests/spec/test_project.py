@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from fprimepy.errors import InputError
-from fprimepy.logic.formula import Iff, Implies, Next, Not, Var
+from fprimepy.logic.formula import Iff, Implies, Next, Not, Var, evaluate
 from fprimepy.spec import Action, compile_path, load_project, project_to_yaml
 from fprimepy.spec.ltlmop_file import read_spec_file
 
@@ -164,8 +164,6 @@ def test_raw_ltl_mode_splits_assumptions_and_guarantees() -> None:
     (deck,) = compiled.decomposition.mapping["deck"]
     deck_code = enc.valuation_of(deck)
     assert {name for name, value in deck_code.items()} == set(enc.bits)
-    from fprimepy.logic.formula import evaluate
-
     assert evaluate(user[0].formula, dict(deck_code))
     assert not evaluate(user[1].formula, dict(deck_code))
 
@@ -207,3 +205,17 @@ def test_project_to_yaml_round_trips(tmp_path: Path) -> None:
         "sys_liveness",
     ):
         assert [c.formula for c in converted.part(part)] == [c.formula for c in original.part(part)]
+
+
+def test_nested_next_is_not_gr1(tmp_path: Path) -> None:
+    path = tmp_path / "g.yaml"
+    path.write_text("inputs: [req]\noutputs: [grant]\nsys_safety: ['next(next(grant))']\n")
+    with pytest.raises(InputError, match="'next' inside 'next' is not GR"):
+        compile_path(str(path))
+
+
+def test_environment_cannot_constrain_the_next_robot_value(tmp_path: Path) -> None:
+    path = tmp_path / "g.yaml"
+    path.write_text("inputs: [req]\noutputs: [grant]\nenv_safety: [\"grant' -> req'\"]\n")
+    with pytest.raises(InputError, match="cannot constrain the robot's next value"):
+        compile_path(str(path))

@@ -314,3 +314,14 @@ def test_counterstrategy_wins_exactly_where_the_system_loses(semantics: str) -> 
     z = solve_fixpoint(sel.full, early_exit=False).z
     assert cs.winning == ~z
     assert not solution.realizable
+
+
+def test_goals_that_fail_only_together_are_named_from_the_core() -> None:
+    # alarm and no alarm are each reachable, but not both infinitely often when the alarm can
+    # never change; the third goal is innocent
+    frozen = c(Iff(Next(alarm), alarm), "The alarm never changes", 1)
+    on, off = c(alarm, "Infinitely often alarm", 2), c(Not(alarm), "Infinitely often not alarm", 3)
+    d = diagnose(game(sys_safety=(frozen,), sys_liveness=(VISIT_TRUE, on, off)))
+    assert d.message == "System highlighted goal(s) inconsistent with transition relation: 1 2"
+    assert d.goals == (1, 2)
+    assert d.core == (frozen, on, off)

@@ -88,6 +88,8 @@ def test_sys_safety_violation_names_the_sentence() -> None:
     assert "sys_safety_violation" in kinds
     bad = report.of_kind("sys_safety_violation")
     assert {p.states for p in bad} == {(0, 1), (1, 1)}
+    assert {p.states: p.trace for p in bad} == {(0, 1): (0,), (1, 1): (0, 1)}
+    assert "    reached by 0 -> 1" in str(report)
     assert all(p.origin is not None and p.origin.line == 3 for p in bad)
 
 

@@ -3,9 +3,10 @@
 The system's side is examined when the game is unrealizable, in this order (the first that holds is
 the cause): its initial condition is unsatisfiable; its transition relation admits no infinite run;
 no infinite run starts in an initial state; a goal is unsatisfiable or can never recur along the
-transition relation (even with a cooperating environment); the environment can force a safety
-violation (the game without goals is unrealizable: deadlock); the environment can prevent a goal
-(livelock). When the game is realizable, the environment's side is examined the same way: an
+transition relation (even with a cooperating environment); the environment can pick initial
+values that no allowed initial state matches (``standard`` semantics); the environment can force
+a safety violation (the game without goals is unrealizable: deadlock); the environment can
+prevent a goal (livelock). When the game is realizable, the environment's side is examined the same way: an
 assumption that cannot hold, or that the system can make fail, makes the strategy vacuous.
 
 Each cause comes with a predicate on sub-specifications, the oracle of the core search: the
@@ -37,6 +38,7 @@ CauseName = Literal[
     "init_trans",
     "goal_unsat",
     "goal_trans",
+    "init_unrealizable",
     "deadlock",
     "livelock",
     "realizable",
@@ -104,6 +106,14 @@ def _sys_goal_trans(sel: Selection, keep: Sequence[Item]) -> bool:
     return _is_false(g, g.env_init & g.sys_init & runs)
 
 
+def _sys_init_unrealizable(sel: Selection, keep: Sequence[Item]) -> bool:
+    """Standard semantics: some admissible initial input has no allowed initial state."""
+    g = sel.symbolic(keep)
+    bdd = g.bdd
+    admissible = bdd.exist(g.sys_vars, g.env_init)
+    return not _is_false(g, admissible & ~bdd.exist(g.sys_vars, g.env_init & g.sys_init))
+
+
 def _unrealizable(sel: Selection, keep: Sequence[Item], semantics: Semantics) -> bool:
     g = sel.symbolic(keep)
     return not solve_fixpoint(g, semantics=semantics).realizable
@@ -159,6 +169,7 @@ _PREDICATES: dict[tuple[Agent | None, CauseName], Predicate] = {
     ("system", "init_trans"): _sys_init_trans,
     ("system", "goal_unsat"): _sys_goal_unsat,
     ("system", "goal_trans"): _sys_goal_trans,
+    ("system", "init_unrealizable"): _sys_init_unrealizable,
     ("environment", "init_unsat"): _env_init_unsat,
     ("environment", "trans_unsat"): _env_trans_unsat,
     ("environment", "init_trans"): _env_init_trans,
@@ -197,6 +208,10 @@ def _system_cause(sel: Selection, semantics: Semantics) -> Cause:
         c = cause("goal_trans", group, [*inits, *safety, *group])
         if c.still_fails(sel, c.candidates):
             return c
+    if semantics == "standard":
+        start = cause("init_unrealizable", (), sel.of("sys_init"), env)
+        if start.still_fails(sel, start.candidates):
+            return start
     deadlock = cause("deadlock", (), own, env)
     if deadlock.still_fails(sel, deadlock.candidates):
         return deadlock

@@ -126,21 +126,34 @@ class Counterstrategy:
     # -- initial states and the explicit automaton -------------------------------------------
 
     def initial_states(self) -> list[Valuation]:
-        """Initial states the environment wins from: for ``standard`` semantics one initial input
-        it wins with, for every system answer; for ``robotics`` every losing initial state."""
+        """Initial states the environment wins from.
+
+        ``standard``: the environment picks one initial input that beats every initial choice of
+        the system (``\\A y . env_init & sys_init -> W_env``), and every such choice is listed;
+        ``robotics``: every losing initial state. Empty when the environment wins only by an
+        :meth:`initial_deadlock`.
+        """
         g, bdd = self.g, self.g.bdd
-        start = g.env_init & g.sys_init & self.winning
-        care = set(g.unprimed)
+        start = g.env_init & g.sys_init
         if self.semantics == "robotics":
-            return [dict(a) for a in bdd.pick_iter(start, care_vars=care)]
-        beaten = bdd.exist(g.sys_vars, g.env_init) & bdd.forall(
-            g.sys_vars, g.sys_init.implies(self.winning)
-        )
-        inputs = _first(bdd, beaten, g.env_vars) if beaten != bdd.false else None
-        if inputs is None:
+            return [dict(a) for a in bdd.pick_iter(start & self.winning, care_vars=set(g.unprimed))]
+        admissible = bdd.exist(g.sys_vars, g.env_init)
+        startable = bdd.exist(g.sys_vars, start)
+        beaten = admissible & startable & bdd.forall(g.sys_vars, start.implies(self.winning))
+        if beaten == bdd.false:
             return []
+        inputs = _first(bdd, beaten, g.env_vars)
         answers = bdd.pick_iter(bdd.let(inputs, start), care_vars=set(g.sys_vars))
         return [inputs | dict(a) for a in answers]
+
+    def initial_deadlock(self) -> Valuation | None:
+        """An admissible initial input for which no initial state satisfies the system's initial
+        condition (``standard`` semantics only: with ``robotics`` the initial states are given)."""
+        g, bdd = self.g, self.g.bdd
+        if self.semantics == "robotics":
+            return None
+        dead = bdd.exist(g.sys_vars, g.env_init) & ~bdd.exist(g.sys_vars, g.env_init & g.sys_init)
+        return None if dead == bdd.false else _first(bdd, dead, g.env_vars)
 
     def automaton(self, *, max_states: int = 10_000) -> Automaton:
         """The explicit counterstrategy: each state lists every system answer to the environment's

@@ -35,8 +35,10 @@ def diagnose(
     sel = Selection(game, backend)
     cause = find_cause(sel, semantics)
     part = "sys_liveness" if cause.agent == "system" else "env_liveness"
-    indices = tuple(sorted(i.index for i in cause.goals if i.part == part))
     found = minimal_core(sel, cause) if core and cause.name != "realizable" else ()
+    # several goals fail together: name those the core kept
+    blamed = [i for i in found if i in cause.goals] or list(cause.goals)
+    indices = tuple(sorted(i.index for i in blamed if i.part == part))
     return Diagnosis(
         kind=kind_of(cause.name),
         agent=cause.agent,

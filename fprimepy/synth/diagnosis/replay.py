@@ -214,7 +214,7 @@ def explain(
     Returns 0 when the game is realizable (there is nothing to replay), else 3 (the exit code of a
     specification without a strategy) once the robot is checkmated or the user quits.
     """
-    out = console if console is not None else Console()
+    out = console if console is not None else Console(highlight=False, soft_wrap=True)
     diagnosis = diagnose(game, semantics=semantics, backend=backend)
     out.print(diagnosis)
     if diagnosis.agent != "system":
@@ -223,8 +223,13 @@ def explain(
     sel = Selection(game, backend)
     cs = compute_counterstrategy(sel.full, semantics)
     starts = cs.initial_states()
-    if not starts:  # pragma: no cover - the game is unrealizable, so the environment wins somewhere
-        out.print("No initial state is won by the environment.", markup=False)
+    if not starts:
+        # unrealizable without a losing state: the environment starts where the robot cannot
+        dead = cs.initial_deadlock()
+        if dead is not None:
+            sensors = _Board(game, {}).env_text(dead)
+            out.print(f"Start: sensors {sensors}", markup=False, highlight=False)
+        out.print("Checkmate: no possible initial system state.", markup=False, highlight=False)
         return EXIT_NO_STRATEGY
     replay = _Replay(
         game,

@@ -22,6 +22,7 @@ _KIND: dict[CauseName, DiagnosisKind] = {
     "init_trans": "unsatisfiable",
     "goal_unsat": "unsatisfiable",
     "goal_trans": "unsatisfiable",
+    "init_unrealizable": "unrealizable",
     "deadlock": "unrealizable",
     "livelock": "unrealizable",
     "realizable": "realizable",
@@ -32,6 +33,7 @@ _PART: dict[CauseName, Part | None] = {
     "init_trans": "init",
     "goal_unsat": "liveness",
     "goal_trans": "liveness",
+    "init_unrealizable": "init",
     "deadlock": "safety",
     "livelock": "liveness",
     "realizable": None,
@@ -61,6 +63,11 @@ def ltlmop_message(agent: Agent | None, cause: CauseName, goals: tuple[int, ...]
             return f"{who} highlighted goal(s) unsatisfiable: {listed}"
         case "goal_trans":
             return f"{who} highlighted goal(s) inconsistent with transition relation: {listed}"
+        case "init_unrealizable":
+            return (
+                f"{who} initial condition is unrealizable: the opponent can choose initial values "
+                "that no allowed initial state matches."
+            )
         case "deadlock":
             if agent == "system":
                 return (
@@ -75,6 +82,8 @@ def ltlmop_message(agent: Agent | None, cause: CauseName, goals: tuple[int, ...]
 
 def _explanation(agent: Agent | None, cause: CauseName) -> str:
     match (agent, cause):
+        case ("system", "init_unrealizable"):
+            return "for some initial sensor values the robot has no allowed initial state"
         case ("system", "deadlock"):
             return (
                 "the environment can drive the robot into a state with no allowed move (deadlock)"

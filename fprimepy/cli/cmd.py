@@ -1,0 +1,68 @@
+"""``fprimepy cmd --connect HOST:PORT MNEMONIC ARGS...``: send one command, exit with its response.
+
+The exit status is the ``Fw.CmdResponse`` code (0 OK, 1 INVALID_OPCODE, 2 VALIDATION_ERROR,
+3 FORMAT_ERROR, 4 EXECUTION_ERROR, 5 BUSY); 124 if no response came within ``--timeout``. A bad
+command line (unknown command, arguments that do not fit) exits 2 before anything is sent.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("EXIT_NO_RESPONSE", "register")
+
+EXIT_NO_RESPONSE = 124
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("cmd", help="send one command to a deployment; exit status = its response")
+    p.add_argument("--connect", required=True, metavar="HOST:PORT", help="a 'fprimepy run --serve'")
+    p.add_argument(
+        "--dictionary", default=None, metavar="FILE", help="JSON dictionary or topology YAML"
+    )
+    p.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS")
+    p.add_argument("command", metavar="MNEMONIC", help="instance.COMMAND")
+    p.add_argument("args", nargs="*", metavar="ARG", help="the command's arguments")
+    p.set_defaults(func=_cmd)
+
+
+def _cmd(args: argparse.Namespace) -> int:
+    import asyncio
+
+    from rich.console import Console
+
+    from fprimepy.core.fw import CmdResponse
+    from fprimepy.errors import InputError, RuntimeFault
+    from fprimepy.gds.address import parse_address
+    from fprimepy.gds.codec import encode_args
+    from fprimepy.gds.ground import RemoteGround
+    from fprimepy.gds.session import remote_dictionary
+
+    host, port = parse_address(args.connect, option="--connect")
+    dictionary = remote_dictionary(args.dictionary)
+    definition = dictionary.command(args.command)
+    try:
+        encoded = encode_args(definition, list(args.args))
+    except ValueError as exc:
+        raise InputError(f"{definition.name}: {exc}") from None
+    console = Console(highlight=False)
+
+    async def main() -> CmdResponse | None:
+        ground = RemoteGround(dictionary)
+        try:
+            await ground.connect(host, port)
+        except ConnectionError as exc:
+            raise RuntimeFault(str(exc)) from None
+        try:
+            return await ground.send_encoded(definition, encoded, timeout=args.timeout)
+        except TimeoutError:
+            return None
+        finally:
+            await ground.close()
+
+    response = asyncio.run(main())
+    if response is None:
+        console.print(f"{definition.name}: no response within {args.timeout:g} s")
+        return EXIT_NO_RESPONSE
+    console.print(f"{definition.name}: {response.name}")
+    return int(response)

@@ -1,0 +1,36 @@
+"""``fprimepy dict TOPOLOGY -o dict.json``: write F Prime's JSON dictionary (fprime-gds loads it)."""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("dict", help="write the deployment's F Prime JSON dictionary")
+    p.add_argument("topology", help="topology YAML file")
+    p.add_argument(
+        "-o",
+        "--output",
+        default=None,
+        metavar="FILE",
+        help="where to write it (default: <Topology>TopologyDictionary.json)",
+    )
+    p.set_defaults(func=_dict)
+
+
+def _dict(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from fprimepy.gds.dictionary import Dictionary
+    from fprimepy.topology import load_topology
+
+    dictionary = Dictionary.from_topology(load_topology(args.topology))
+    output = args.output or f"{dictionary.name}TopologyDictionary.json"
+    dictionary.write(output)
+    Console(highlight=False).print(
+        f"wrote {output}: {len(dictionary.commands)} commands, {len(dictionary.events)} events, "
+        f"{len(dictionary.channels)} channels, {len(dictionary.params)} parameters"
+    )
+    return 0

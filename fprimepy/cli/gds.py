@@ -1,0 +1,57 @@
+"""``fprimepy gds``: the interactive ground console.
+
+``fprimepy gds TOPOLOGY`` runs the deployment in this process; ``fprimepy gds --connect HOST:PORT
+--dictionary FILE`` attaches to a deployment started with ``fprimepy run TOPOLOGY --serve
+HOST:PORT`` (F Prime framing over TCP). Every run logs its events, telemetry and commands to
+``--log-dir`` (default ``gds-logs/<date-time>``), for ``fprimepy log show``.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("gds", help="interactive ground console")
+    p.add_argument("topology", nargs="?", default=None, help="run this topology here")
+    p.add_argument("--connect", default=None, metavar="HOST:PORT", help="attach to 'run --serve'")
+    p.add_argument("--dictionary", default=None, metavar="FILE", help="with --connect")
+    p.add_argument("--log-dir", default=None, metavar="DIR", help="run log folder")
+    p.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
+    p.set_defaults(func=_gds)
+
+
+def _gds(args: argparse.Namespace) -> int:
+    import asyncio
+    from pathlib import Path
+
+    from fprimepy.gds.console import ConsoleApp
+    from fprimepy.gds.runlog import RunLog
+    from fprimepy.gds.session import default_log_dir, open_ground
+
+    folder = Path(args.log_dir) if args.log_dir else default_log_dir()
+
+    async def main() -> None:
+        apps: list[ConsoleApp] = []
+        log = RunLog(folder)
+
+        def prepare(ground: object) -> None:
+            apps.append(ConsoleApp(ground, title=f"fprimepy gds {args.topology or args.connect}", log=log))
+
+        try:
+            async with open_ground(
+                topology=args.topology,
+                connect=args.connect,
+                dictionary=args.dictionary,
+                virtual_time=args.virtual_time,
+                prepare=prepare,
+            ):
+                await apps[0].run()
+        finally:
+            log.close()
+
+    asyncio.run(main())
+    print(f"run log: {folder}")
+    return 0

@@ -1,0 +1,69 @@
+"""``fprimepy log show DIR``: review a run's events (and commands, telemetry) with console filters."""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("log", help="review run logs")
+    verbs = p.add_subparsers(dest="log_verb", required=True, metavar="VERB")
+    show = verbs.add_parser("show", help="print a run log's events, filtered")
+    show.add_argument("folder", metavar="DIR", help="a log folder (events.jsonl ...)")
+    show.add_argument(
+        "-c", "--component", action="append", default=[], metavar="NAME", help="only this instance"
+    )
+    show.add_argument(
+        "-s", "--severity", default=None, metavar="LEVEL", help="this severity and more severe"
+    )
+    show.add_argument("--search", default="", metavar="TEXT", help="only events containing TEXT")
+    show.add_argument("--commands", action="store_true", help="also list the commands sent")
+    show.add_argument("--telemetry", action="store_true", help="also list the last value of each channel")
+    show.set_defaults(func=_show)
+
+
+def _show(args: argparse.Namespace) -> int:
+    import difflib
+    from pathlib import Path
+
+    from rich.console import Console
+    from rich.table import Table
+
+    from fprimepy.console import event_text
+    from fprimepy.core.fw import Severity
+    from fprimepy.errors import InputError, Location
+    from fprimepy.gds.runlog import EventFilter, read_events, read_jsonl
+
+    folder = Path(args.folder)
+    if not folder.is_dir():
+        raise InputError("not a log folder", Location(str(folder)))
+    if not any((folder / f"{n}.jsonl").exists() for n in ("events", "telemetry", "commands")):
+        raise InputError("no events.jsonl, telemetry.jsonl or commands.jsonl here", Location(str(folder)))
+    severity = None
+    if args.severity is not None:
+        severity = Severity.__members__.get(args.severity.upper())
+        if severity is None:
+            close = difflib.get_close_matches(args.severity.upper(), list(Severity.__members__), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise InputError(f"--severity: unknown severity {args.severity!r}{hint}")
+    keep = EventFilter(set(args.component), severity, args.search)
+    console = Console(highlight=False, soft_wrap=True)
+    events = [e for e in read_events(folder) if keep.accepts(e)]
+    for record in events:
+        console.print(event_text(record))
+    if args.commands:
+        for _, c in read_jsonl(folder / "commands.jsonl"):
+            shown = " ".join(str(a) for a in c.get("args", []))
+            console.print(f"{c.get('time', 0):.6f} command {c.get('command')} {shown} -> {c.get('response')}")
+    if args.telemetry:
+        latest: dict[str, dict[str, object]] = {}
+        for _, t in read_jsonl(folder / "telemetry.jsonl"):
+            latest[str(t.get("channel"))] = t
+        table = Table("channel", "value", "time")
+        for name in sorted(latest):
+            table.add_row(name, str(latest[name].get("value")), f"{latest[name].get('time', 0)}")
+        console.print(table)
+    console.print(f"[dim]{len(events)} event(s) shown (filter: {keep.describe()})[/dim]")
+    return 0

@@ -1,0 +1,86 @@
+"""``fprimepy seq check|run FILE``: check a command sequence, or run it on a deployment.
+
+``fprimepy seq run FILE TOPOLOGY`` runs the deployment here for the length of the sequence;
+``fprimepy seq run FILE --connect HOST:PORT --dictionary D`` sends it to a ``fprimepy run --serve``.
+Every line is checked first; a bad one is reported as ``file:line:col`` and nothing is sent. The exit
+status is 0 when every command answered OK, otherwise the failing command's response code.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("seq", help="check or run a command sequence")
+    verbs = p.add_subparsers(dest="seq_verb", required=True, metavar="VERB")
+    check = verbs.add_parser("check", help="check a sequence against a dictionary or topology")
+    check.add_argument("file", help="sequence file")
+    check.add_argument("dictionary", metavar="DICTIONARY", help="JSON dictionary or topology YAML")
+    check.set_defaults(func=_check)
+    run = verbs.add_parser("run", help="run a sequence")
+    run.add_argument("file", help="sequence file")
+    run.add_argument("topology", nargs="?", default=None, help="run this topology here")
+    run.add_argument("--connect", default=None, metavar="HOST:PORT")
+    run.add_argument("--dictionary", default=None, metavar="FILE")
+    run.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
+    run.set_defaults(func=_run)
+
+
+def _print_steps(sequence: object) -> None:
+    from rich.console import Console
+
+    console = Console(highlight=False, soft_wrap=True)
+    for step in sequence.steps:  # type: ignore[attr-defined]
+        console.print(f"{step.line:>4}  {step.when:<24} {step.command.name}", markup=False)
+
+
+def _check(args: argparse.Namespace) -> int:
+    from fprimepy.gds.dictionary import load_dictionary
+    from fprimepy.gds.sequence import load_sequence
+
+    sequence = load_sequence(args.file, load_dictionary(args.dictionary))
+    _print_steps(sequence)
+    print(f"{args.file}: {len(sequence)} command(s), OK")
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    import asyncio
+
+    from rich.console import Console
+
+    from fprimepy.core.fw import CmdResponse
+    from fprimepy.gds.dictionary import load_dictionary
+    from fprimepy.gds.sequence import Step, load_sequence, run_sequence
+    from fprimepy.gds.session import open_ground, remote_dictionary
+
+    dictionary = (
+        remote_dictionary(args.dictionary) if args.connect else load_dictionary(args.topology or "")
+    ) if (args.connect or args.topology) else None
+    if dictionary is None:
+        from fprimepy.errors import InputError
+
+        raise InputError("seq run needs a TOPOLOGY to run here, or --connect HOST:PORT")
+    sequence = load_sequence(args.file, dictionary)
+    console = Console(highlight=False, soft_wrap=True)
+
+    def show(step: Step, response: CmdResponse, at: float) -> None:
+        console.print(f"{at:.6f} {args.file}:{step.line} {step.command.name}: {response.name}", markup=False)
+
+    async def main() -> int:
+        async with open_ground(
+            topology=args.topology,
+            connect=args.connect,
+            dictionary=args.dictionary,
+            virtual_time=args.virtual_time,
+        ) as ground:
+            result = await run_sequence(sequence, ground, on_step=show)
+        failed = result.failed
+        return 0 if failed is None else int(failed[1])
+
+    code = asyncio.run(main())
+    console.print(f"sequence {args.file}: " + ("done" if code == 0 else f"stopped (response {code})"))
+    return code

@@ -1,0 +1,6 @@
+"""The mission generator: specification -> strategy -> components and topology (and FPP export)."""
+
+from fprimepy.codegen.generate import GenerationResult, Mode, UnrealizableSpec, clean, generate
+from fprimepy.codegen.manifest import MANIFEST, Manifest, MissionEntry
+
+__all__ = ("MANIFEST", "GenerationResult", "Manifest", "MissionEntry", "Mode", "UnrealizableSpec", "clean", "generate")

@@ -1,0 +1,63 @@
+"""The ground options of ``fprimepy run``: ``--gds HOST:PORT`` (a client of a ground system such as
+fprime-gds, which listens), ``-a/--address`` and ``-p/--port`` (how ``fprime-gds --app`` launches an
+application: ``<app> -p PORT -a ADDRESS``), ``--serve HOST:PORT`` (a server for ``fprimepy gds
+--connect`` and ``fprimepy cmd``) and ``--framing fprime|ccsds``."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Awaitable
+from typing import Any, TypeVar
+
+from fprimepy.errors import InputError
+
+__all__ = ("add_ground_options", "run_with_ground")
+
+T = TypeVar("T")
+
+
+def add_ground_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("ground link")
+    g.add_argument(
+        "--gds", default=None, metavar="HOST:PORT", help="connect to a ground system (fprime-gds)"
+    )
+    g.add_argument("-a", "--address", default=None, metavar="HOST", help="ground system host")
+    g.add_argument("-p", "--port", type=int, default=None, metavar="PORT", help="ground system port")
+    g.add_argument(
+        "--serve", default=None, metavar="HOST:PORT", help="accept ground clients (fprimepy gds)"
+    )
+    g.add_argument(
+        "--framing",
+        choices=("fprime", "ccsds"),
+        default="fprime",
+        help="ground framing (fprime-gds --framing-selection fprime | space-packet-space-data-link)",
+    )
+
+
+async def run_with_ground(deployment: Any, args: argparse.Namespace, body: Awaitable[T], console: Any) -> T:
+    """Await ``body`` with the ground link the options ask for (none: just ``body``)."""
+    from fprimepy.gds.address import DEFAULT_HOST, parse_address
+    from fprimepy.gds.link import GroundLink
+
+    target: tuple[str, int] | None = None
+    if args.gds is not None:
+        target = parse_address(args.gds, option="--gds")
+    elif args.port is not None or args.address is not None:
+        if args.port is None:
+            raise InputError("-a/--address needs -p/--port")
+        target = (args.address or DEFAULT_HOST, args.port)
+    if target is not None and args.serve is not None:
+        raise InputError("choose --gds (connect to a ground system) or --serve, not both")
+    if target is None and args.serve is None:
+        return await body
+    link = GroundLink(deployment, framing=args.framing)
+    if target is not None:
+        host, port = target
+        console.print(f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)[/dim]")
+        return await link.run_with(body, mode="connect", host=host, port=port)
+    host, port = parse_address(args.serve, option="--serve")
+
+    def ready(lk: GroundLink) -> None:
+        console.print(f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)[/dim]")
+
+    return await link.run_with(body, mode="serve", host=host, port=port, on_ready=ready)

@@ -1,0 +1,86 @@
+"""Opening a ground session for the command line: a deployment in this process, or a connection."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import AsyncIterator, Callable
+from contextlib import asynccontextmanager
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+from fprimepy.errors import InputError, RuntimeFault
+from fprimepy.gds.address import parse_address
+from fprimepy.gds.dictionary import Dictionary, load_dictionary
+from fprimepy.gds.ground import LocalGround, RemoteGround
+
+__all__ = ("DICTIONARY_ENV", "default_log_dir", "open_ground", "remote_dictionary")
+
+DICTIONARY_ENV = "FPRIMEPY_DICTIONARY"
+
+
+def remote_dictionary(path: str | None) -> Dictionary:
+    """The dictionary for ``--connect``: ``--dictionary`` or ``$FPRIMEPY_DICTIONARY``.
+
+    Raises:
+        InputError: if neither is given.
+    """
+    chosen = path or os.environ.get(DICTIONARY_ENV)
+    if not chosen:
+        raise InputError(
+            "--connect needs the deployment's dictionary: --dictionary FILE (a JSON dictionary "
+            f"from 'fprimepy dict', or the topology YAML), or ${DICTIONARY_ENV}"
+        )
+    return load_dictionary(chosen)
+
+
+def default_log_dir() -> Path:
+    return Path("gds-logs") / datetime.now().strftime("%Y%m%d-%H%M%S")
+
+
+@asynccontextmanager
+async def open_ground(
+    *,
+    topology: str | None,
+    connect: str | None,
+    dictionary: str | None,
+    virtual_time: bool = False,
+    overrides: dict[str, dict[str, Any]] | None = None,
+    prepare: Callable[[Any], None] | None = None,
+) -> AsyncIterator[Any]:
+    """A running :class:`~fprimepy.gds.ground.Ground`: ``topology`` runs here, ``connect`` attaches.
+
+    ``prepare(ground)`` is called before the deployment starts (so it sees the start-up events).
+
+    Raises:
+        InputError: if neither or both are given.
+        RuntimeFault: if the connection fails.
+    """
+    if (topology is None) == (connect is None):
+        raise InputError("give a TOPOLOGY to run here, or --connect HOST:PORT, not both")
+    if connect is not None:
+        host, port = parse_address(connect, option="--connect")
+        remote = RemoteGround(remote_dictionary(dictionary))
+        try:
+            await remote.connect(host, port)
+        except ConnectionError as exc:
+            raise RuntimeFault(str(exc)) from None
+        if prepare is not None:
+            prepare(remote)
+        try:
+            yield remote
+        finally:
+            await remote.close()
+        return
+    from fprimepy.core.clock import VirtualClock
+    from fprimepy.topology import Deployment, load_topology
+
+    assert topology is not None
+    loaded = load_topology(topology)
+    clock = VirtualClock(autojump=True) if virtual_time else None
+    deployment = Deployment(loaded, clock=clock, overrides=overrides)
+    local = LocalGround(deployment)
+    if prepare is not None:
+        prepare(local)
+    async with deployment.running():
+        yield local

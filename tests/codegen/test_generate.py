@@ -1,0 +1,143 @@
+"""The generator: ResCap from its specification to a deployment that runs and reacts as the strategy says."""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+
+from fprimepy import CmdResponse, EventRecord, VirtualClock
+from fprimepy.cli import main
+from fprimepy.codegen import MANIFEST, generate
+from fprimepy.codegen.generate import clean
+from fprimepy.errors import InputError
+from fprimepy.topology import Deployment, load_topology
+
+ROOT = Path(__file__).resolve().parents[2]
+RESCAP = ROOT / "specs" / "rescap" / "rescap.yaml"
+RESCAR = ROOT / "specs" / "rescar" / "rescar.yaml"
+
+
+@pytest.fixture(scope="module")
+def rescap_deployment(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("deploy") / "dep"
+    generate(RESCAP, folder, title="ResCap", autostart=0.5)
+    return folder
+
+
+def run_with(folder: Path) -> Deployment:
+    for name in [m for m in sys.modules if m == "global_control" or m.startswith("rescap") or m.startswith("rescar")]:
+        del sys.modules[name]
+    return Deployment(load_topology(folder / "topology.yaml"), clock=VirtualClock(autojump=True))
+
+
+def states(seen: list[EventRecord]) -> list[str]:
+    return [e.text for e in seen if e.name == "SHOW_TRANSITION"]
+
+
+def test_generated_deployment_has_the_thesis_instances_and_connections(rescap_deployment: Path) -> None:
+    topology = load_topology(rescap_deployment / "topology.yaml")
+    names = set(topology.spec.instances)
+    assert {"simManager", "envManager", "resCapController", "resCapExecutor", "resCapStart", "resCapMove"} <= names
+    assert {"resCap_attack", "resCap_attack_over", "resCap_take_photo"} <= names
+    direct = {str(c) for c in topology.connections if c.origin == "direct"}
+    assert "envManager.envSetOut[0] -> resCapExecutor.envSetIn[0]" in direct
+    assert "resCapController.wakeOut[0] -> resCapExecutor.wakeIn[0]" in direct
+    assert "resCapExecutor.callbackOut[0] -> resCapController.callbackIn[0]" in direct
+    assert "resCapExecutor.actOut[0] -> resCap_attack.actIn[0]" in direct
+
+
+async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(rescap_deployment: Path) -> None:
+    dep = run_with(rescap_deployment)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        await dep.clock.sleep(30.0)
+        assert await dep.command("envManager.SET_ENV", ["enemy", True]) is CmdResponse.OK
+        await dep.clock.sleep(20.0)
+    names = [e.name for e in seen]
+    assert names.index("INIT_SUCC") < names.index("START_RECV") < names.index("STARTFINISHED")
+    before = [t for t in states(seen) if "enemy[0]" in t]
+    assert len({t.split("@Region: ")[1] for t in before}) >= 3  # it patrolled
+    after = [t for t in states(seen) if "enemy[1]" in t]
+    assert any("attack[1]" in t for t in after)
+    first_attack = next(i for i, t in enumerate(after) if "attack[1]" in t)
+    assert any("attack_mode[1]" in t for t in after[first_attack:])
+    assert "ENV_UPDATE" in names
+
+
+async def test_rescap_takes_a_photo_and_stays_while_a_casualty_is_sensed(rescap_deployment: Path) -> None:
+    dep = run_with(rescap_deployment)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        await dep.clock.sleep(25.0)
+        await dep.command("envManager.SET_ENV", ["ground_casualty", True])
+        await dep.clock.sleep(20.0)
+    after = [t for t in states(seen) if "ground_casualty[1]" in t]
+    assert any("take_photo[1]" in t for t in after)
+    regions = {t.split("@Region: ")[1] for t in after}
+    assert len(regions) == 1  # it stays where it is
+
+
+def test_append_adds_a_robot_and_leaves_the_first_alone(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    generate(RESCAP, folder, title="ResCap")
+    user_file = folder / "rescap" / "actions" / "attack.py"
+    user_file.write_text(user_file.read_text() + "# my change\n")
+    before = (folder / "rescap" / "mission.py").read_text()
+    result = generate(RESCAR, folder, mode="append", title="ResCar")
+    assert result.mission == "rescar"
+    assert (folder / "rescap" / "mission.py").read_text() == before
+    assert user_file.read_text().endswith("# my change\n")
+    topology = load_topology(folder / "topology.yaml")
+    assert {"resCapExecutor", "resCarExecutor"} <= set(topology.spec.instances)
+    assert "simManager.simControlOut[1] -> resCarController.simControlIn[0]" in {str(c) for c in topology.connections}
+
+
+def test_append_refuses_a_mission_name_that_collides(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    generate(RESCAP, folder)
+    with pytest.raises(InputError, match=r"mission 'rescap' is already in"):
+        generate(RESCAP, folder, mode="append")
+
+
+def test_clean_removes_generated_files_and_keeps_user_code(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    generate(RESCAP, folder)
+    (folder / "notes.txt").write_text("mine")
+    result = clean(folder)
+    assert "topology.yaml" in result.removed and MANIFEST in result.removed
+    left = sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+    assert left == ["notes.txt", "rescap/actions/attack.py", "rescap/actions/attack_over.py", "rescap/actions/take_photo.py"]
+
+
+def test_generate_refuses_a_folder_that_is_not_a_deployment(tmp_path: Path) -> None:
+    (tmp_path / "something.txt").write_text("x")
+    with pytest.raises(InputError, match=r"is not a fprimepy deployment"):
+        generate(RESCAP, tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == ["something.txt"]
+
+
+def test_strategy_newer_than_the_specification_is_reused(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    first = generate(RESCAP, folder)
+    again = generate(RESCAP, folder)
+    assert not first.reused_strategy and again.reused_strategy
+    assert again.states == first.states
+
+
+def test_unrealizable_specification_prints_the_diagnosis_and_exits_three(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec_dir = tmp_path / "bad"
+    shutil.copytree(RESCAP.parent, spec_dir)
+    text = (spec_dir / "rescap.txt").read_text()
+    (spec_dir / "rescap.txt").write_text(text + "\nAlways not left.\nVisit left.\n")
+    code = main(["generate", str(spec_dir / "rescap.yaml"), "--deployment", str(tmp_path / "dep")])
+    assert code == 3
+    err = capsys.readouterr().err
+    assert "has no strategy; nothing was generated" in err
+    assert not (tmp_path / "dep").exists()
