@@ -25,7 +25,7 @@ from typing import Any, ClassVar
 
 from fprimepy import PassiveComponent, Severity, String, event, guarded_input
 
-from components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED, Act, Move
+from components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED, Act, Move, Signal
 
 __all__ = ("Action", "InterruptibleAction", "MoveAction", "StartAction", "SyncAction", "UninterruptibleAction")
 
@@ -53,6 +53,7 @@ class Action(PassiveComponent):
         self.mission = mission or name
         self.action = action or name
         self.duration = duration
+        self.target_region: str | None = None
         self._body = _Body()
 
     # -------------------------------------------------------------- user hooks
@@ -79,6 +80,11 @@ class Action(PassiveComponent):
     @guarded_input(Act)
     def actIn(self, index: int, flag: int) -> bool:
         return self.act(flag)
+
+    @guarded_input(Signal)
+    def targetIn(self, index: int, name: str, value: bool, region: str) -> None:
+        """A region another robot sent with a collaboration signal (e.g. "go where robot A is")."""
+        self.target_region = region
 
     def act(self, flag: int) -> bool:
         body = self._body

@@ -72,14 +72,19 @@ class Assumption:
 
 @dataclass(frozen=True)
 class SignalRule:
-    """Collaboration: when ``proposition`` becomes ``when``, send ``name`` out of ``signalOut[index]``
-    (with this robot's region when ``with_region``)."""
+    """Collaboration: this robot's ``proposition`` drives another robot's sensor ``name``.
+
+    ``on="change"``: every change of the proposition is sent (its new value); ``on="finished"``: when
+    the action ``proposition`` finishes, ``value`` is sent. The signal goes out of
+    ``signalOut[index]``, with this robot's region when ``with_region`` (a wake-up carrying a value).
+    """
 
     proposition: str
     name: str
     index: int = 0
     with_region: bool = False
-    when: bool = True
+    on: Literal["change", "finished"] = "change"
+    value: bool = True
 
 
 class Executor(ActiveComponent):
@@ -90,6 +95,7 @@ class Executor(ActiveComponent):
     moveOut = output(Move)
     actOut = output(Act, size=MAX_ACTIONS)
     signalOut = output(Signal, size=4)
+    targetOut = output(Signal, size=MAX_ACTIONS)
 
     CurrentState = telemetry(U32, id=0, update="on_change")
     CurrentRegion = telemetry(String[40], id=1, update="on_change")
@@ -147,6 +153,7 @@ class Executor(ActiveComponent):
         self.started = False
         self.env_changed = False
         self._violation: tuple[int, tuple[bool, ...]] | None = None
+        self._sent: dict[str, bool] = {}  # the last value sent for each "change" signal
         self.steps = 0
 
     # -------------------------------------------------------------- setup
@@ -230,6 +237,9 @@ class Executor(ActiveComponent):
     def signalIn(self, index: int, name: str, value: bool, region: str) -> None:
         if region:
             self.target_region = region
+            for i in range(len(self.action_names)):
+                if self.targetOut.is_connected(i):
+                    self.targetOut[i](name, value, region)
         sensor = self.signal_sensors.get(name, name)
         self.envSetIn(index, sensor, value)
 
@@ -282,13 +292,15 @@ class Executor(ActiveComponent):
         region = self.aut.region(nxt)
         if move and region is not None and self.moveOut.is_connected():
             self.moveOut(ACT_START, region)
-        if self.current is not None:
-            self._signal_changes(self.current, nxt)
+        self._signal_changes(nxt)
         self.ActiveActions.write(",".join(a for a in self.action_names if a in self.on))
 
     def _transition_done(self) -> bool:
         assert self.aut is not None and self.target is not None
-        self.pending_start = {a for a in self.pending_start if not self._act(a, ACT_STARTED)}
+        finished = {a for a in self.pending_start if self._act(a, ACT_STARTED)}
+        self.pending_start -= finished
+        for action in sorted(finished):
+            self._signal_finished(action)
         self.pending_stop = {a for a in self.pending_stop if not self._act(a, ACT_STOPPED)}
         done = not self.pending_start and not self.pending_stop
         region = self.aut.region(self.target)
@@ -322,14 +334,31 @@ class Executor(ActiveComponent):
             self.CurrentRegion.write(region)
         self.SHOW_TRANSITION(self.mission, state, self.describe(state))
 
-    def _signal_changes(self, cur: int, nxt: int) -> None:
+    def _signal_changes(self, nxt: int) -> None:
+        """Send the "change" signals whose proposition the commanded state ``nxt`` changes."""
         assert self.aut is not None
-        before, after = self.aut.states[cur], self.aut.states[nxt]
+        after = self.aut.states[nxt]
         for rule in self.signals:
-            was, now = before.value(rule.proposition), after.value(rule.proposition)
-            if was != now and self.signalOut.is_connected(rule.index):
-                region = (self.aut.region(cur) or "") if rule.with_region else ""
-                self.signalOut[rule.index](rule.name, now == rule.when, region)
+            if rule.on != "change":
+                continue
+            now = after.value(rule.proposition)
+            was = self._sent.get(rule.name)
+            self._sent[rule.name] = now
+            if was is None or was == now:
+                continue
+            if self.signalOut.is_connected(rule.index):
+                here = self.current if self.current is not None else nxt
+                region = (self.aut.region(here) or "") if rule.with_region else ""
+                self.signalOut[rule.index](rule.name, now, region)
+                self.SIGNAL_SENT(self.mission, rule.name, int(now), region)
+
+    def _signal_finished(self, action: str) -> None:
+        assert self.aut is not None
+        for rule in self.signals:
+            if rule.on == "finished" and rule.proposition == action and self.signalOut.is_connected(rule.index):
+                region = (self.aut.region(self.current) or "") if rule.with_region and self.current is not None else ""
+                self.signalOut[rule.index](rule.name, rule.value, region)
+                self.SIGNAL_SENT(self.mission, rule.name, int(rule.value), region)
 
     # -------------------------------------------------------------- assumption violations
     def _violated(self) -> None:
@@ -452,6 +481,9 @@ class Executor(ActiveComponent):
 
     @event(Severity.ACTIVITY_HI, "[{}] Strategy {} loaded; continuing from state #{}", id=8)
     def STRATEGY_LOADED(self, mission: String[40], path: String[200], state: U32) -> None: ...
+
+    @event(Severity.ACTIVITY_HI, "[{}] Signal {} = {} sent (region {})", id=10)
+    def SIGNAL_SENT(self, mission: String[40], name: String[40], value: U32, region: String[40]) -> None: ...
 
     @event(Severity.WARNING_HI, "[{}] Strategy {} refused: {}", id=9)
     def STRATEGY_REFUSED(self, mission: String[40], path: String[200], reason: String[200]) -> None: ...

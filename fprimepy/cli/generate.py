@@ -10,7 +10,7 @@ __all__ = ("register",)
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser("generate", help="generate a runnable deployment from a mission specification")
-    p.add_argument("spec", nargs="?", help="mission project (.yaml) or LTLMoP .spec (not needed with --mode clean)")
+    p.add_argument("spec", nargs="?", help="mission project (.yaml), LTLMoP .spec, or a team file of several robots (not needed with --mode clean)")
     p.add_argument("--deployment", "-d", required=True, metavar="DIR", help="the deployment folder")
     p.add_argument("--mode", choices=("overwrite", "append", "clean"), default="overwrite")
     p.add_argument("--title", help="the mission's name in the log (default: from the project name)")
@@ -23,7 +23,7 @@ def _generate(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from fprimepy.cli import EXIT_UNREALIZABLE
-    from fprimepy.codegen import UnrealizableSpec, clean, generate
+    from fprimepy.codegen import UnrealizableSpec, clean, generate, generate_team, is_team_file
     from fprimepy.errors import InputError
 
     console = Console(highlight=False)
@@ -34,6 +34,18 @@ def _generate(args: argparse.Namespace) -> int:
         return 0
     if args.spec is None:
         raise InputError("generate: a specification is needed (except with --mode clean)")
+    if is_team_file(Path(args.spec)):
+        try:
+            results = generate_team(
+                Path(args.spec), folder, autostart=args.autostart, verify=not args.no_verify, log=console.print
+            )
+        except UnrealizableSpec as exc:
+            Console(stderr=True, highlight=False).print(f"error: {exc}")
+            Console(stderr=True).print(exc.diagnosis)
+            return EXIT_UNREALIZABLE
+        console.print(f"team: {', '.join(r.mission for r in results)} in {folder}")
+        console.print(f"run it: fprimepy run {folder / 'topology.yaml'}")
+        return 0
     try:
         result = generate(
             Path(args.spec),

@@ -213,21 +213,12 @@ def generate(
     user = {f"{name}/actions/{a}.py": action_module(m, a, kind) for a, kind in m.actions}
 
     entry = MissionEntry(name, m.title, str(spec), sorted(files), sorted(user), list(project.sensors))
-    missions = [*keep, entry]
-    models = [
-        MissionModel(e.name, e.title, _actions_of(folder, e) if e is not entry else m.actions, tuple(e.sensors), i)
-        for i, e in enumerate(missions)
-    ]
-    sensors = list(dict.fromkeys(s for e in missions for s in e.sensors))
-    shared = {
-        "topology.yaml": topology_yaml("Mission", models, autostart=autostart),
-        "global_control.py": global_control_module(sensors),
-    }
+    new = Manifest([*keep, entry], [], [] if mode == "overwrite" else manifest.links, autostart)
     result = GenerationResult(folder, name, reused_strategy=reused, states=len(aut))
     # --- nothing has been written so far; now write everything
     for old in old_missions:
         result.removed += _remove(folder, old.generated)
-    for rel, text in {**shared, **files}.items():
+    for rel, text in files.items():
         _write(folder / rel, text)
         result.written.append(rel)
     for rel, text in user.items():
@@ -236,8 +227,50 @@ def generate(
         else:
             _write(folder / rel, text)
             result.written.append(rel)
-    _write(folder / MANIFEST, Manifest(missions, sorted(shared)).to_yaml())
+    result.written += write_shared(folder, new)
     return result
+
+
+def write_shared(folder: Path, manifest: Manifest) -> list[str]:
+    """(Re)write the topology, the global control module, the links and the manifest."""
+    models = [
+        MissionModel(e.name, e.title, _actions_of(folder, e), tuple(e.sensors), i)
+        for i, e in enumerate(manifest.missions)
+    ]
+    sensors = list(dict.fromkeys(s for e in manifest.missions for s in e.sensors))
+    shared = {
+        "topology.yaml": topology_yaml("Mission", models, autostart=manifest.autostart, links=manifest.links),
+        "global_control.py": global_control_module(sensors),
+    }
+    for rel, text in shared.items():
+        _write(folder / rel, text)
+    _apply_links(folder, manifest)
+    manifest.shared = sorted(shared)
+    _write(folder / MANIFEST, manifest.to_yaml())
+    return sorted(shared)
+
+
+def _apply_links(folder: Path, manifest: Manifest) -> None:
+    """Write each mission's collaboration signals (sent and received) into its configuration."""
+    for entry in manifest.missions:
+        path = folder / entry.name / "config" / "mission.json"
+        config = json.loads(path.read_text(encoding="utf-8"))
+        config["signals"] = [
+            {
+                "proposition": link["proposition"],
+                "name": link["sensor"],
+                "index": link["index"],
+                "with_region": link["with_region"],
+                "on": link["on"],
+                "value": link["value"],
+            }
+            for link in manifest.links
+            if link["from_mission"] == entry.title
+        ]
+        config["signal_sensors"] = {
+            link["sensor"]: link["sensor"] for link in manifest.links if link["to_mission"] == entry.title
+        }
+        _write(path, json.dumps(config, indent=2) + "\n")
 
 
 def _actions_of(folder: Path, entry: MissionEntry) -> tuple[tuple[str, str], ...]:

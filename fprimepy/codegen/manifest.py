@@ -33,6 +33,8 @@ class Manifest:
 
     missions: list[MissionEntry] = field(default_factory=list)
     shared: list[str] = field(default_factory=list)
+    links: list[dict[str, Any]] = field(default_factory=list)
+    autostart: float | None = None
 
     def mission(self, name: str) -> MissionEntry | None:
         return next((m for m in self.missions if m.name == name), None)
@@ -50,7 +52,9 @@ class Manifest:
         try:
             data = yaml.safe_load(path.read_text(encoding="utf-8"))
             missions = [MissionEntry(**m) for m in data.get("missions", [])]
-            return Manifest(missions, list(data.get("shared", [])))
+            return Manifest(
+                missions, list(data.get("shared", [])), list(data.get("links", [])), data.get("autostart")
+            )
         except (yaml.YAMLError, TypeError, AttributeError) as exc:
             raise InputError(f"damaged deployment manifest: {exc}", Location(str(path))) from None
 
@@ -59,6 +63,8 @@ class Manifest:
             "fprimepy_deployment": 1,
             "missions": [vars(m) for m in self.missions],
             "shared": self.shared,
+            "links": self.links,
+            "autostart": self.autostart,
         }
         header = "# Written by `fprimepy generate`; lists what it generated. Do not edit.\n"
         return header + yaml.safe_dump(data, sort_keys=False)

@@ -228,13 +228,13 @@ class CcsdsFraming:
                 continue
             if len(buf) - pos < length:
                 break
-            body = memoryview(buf)[pos : pos + length - 2]
+            body = bytes(buf[pos : pos + length - 2])
             (crc,) = struct.unpack_from(">H", buf, pos + length - 2)
             if crc != crc16_ccitt(body):
                 pos += 1
                 self.discarded += 1
                 continue
-            sp = bytes(body[TC_HEADER_SIZE:])
+            sp = body[TC_HEADER_SIZE:]
             _, _, data_length = _SP_HEADER.unpack_from(sp)
             packets.append(sp[6 : 6 + data_length + 1])
             pos += length

@@ -62,7 +62,9 @@ def _structured(
 # ----------------------------------------------------------------------------- checks
 
 
-def _check_shape(part: Part, f: Formula, env_vars: set[str], info: SentenceInfo) -> None:
+def _check_shape(
+    part: Part, f: Formula, env_vars: set[str], info: SentenceInfo, source: str
+) -> None:
     """GR(1) shape: no ``next`` in initial or liveness parts, none of sys vars in env safety."""
     primed = {name for name, p in variables(f) if p}
     problem = None
@@ -76,7 +78,7 @@ def _check_shape(part: Part, f: Formula, env_vars: set[str], info: SentenceInfo)
                 f"({sys_primed[0]})"
             )
     if problem is not None:
-        raise InputError(problem, Location(info.file, info.line, 1), source_line=info.text)
+        raise InputError(problem, Location(info.file, info.line, 1), source_line=source)
 
 
 def _nested_next(f: Formula) -> bool:
@@ -201,6 +203,7 @@ def lower_project(
         customs=project.customs,
         regions=regions,
         map_file=_shown(project),
+        disabled=project.disabled,
     )
     warnings: list[str] = []
     internal: list[str] = []
@@ -216,14 +219,15 @@ def lower_project(
     env_vars = set(project.sensors)
     parts: dict[Part, list[Conjunct]] = {p: [] for p in PARTS}
     for info in infos:
+        source = project.source.line(info.line) or info.text
         for part, formula in info.conjuncts:
             if _nested_next(formula):
                 raise InputError(
                     "'next' inside 'next' is not GR(1)",
                     Location(info.file, info.line, 1),
-                    source_line=info.text,
+                    source_line=source,
                 )
-            _check_shape(part, formula, env_vars, info)
+            _check_shape(part, formula, env_vars, info, source)
     infos = [
         replace(info, conjuncts=tuple((p, push_next(f)) for p, f in info.conjuncts))
         for info in infos

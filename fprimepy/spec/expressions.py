@@ -69,6 +69,8 @@ class Vocabulary:
     customs: tuple[str, ...]
     regions: Regions | None = None
     map_file: str | None = None
+    #: propositions listed but disabled (``name, 0`` in a ``.spec``)
+    disabled: tuple[str, ...] = ()
 
     @property
     def robot(self) -> tuple[str, ...]:
@@ -97,6 +99,11 @@ class ExpressionLowering:
 
     def _unknown(self, node: ast.Name, region_context: bool) -> InputError:
         v = self.vocabulary
+        if node.name in v.disabled:
+            return self._error(
+                f"{node.name!r} is disabled in the project ('{node.name}, 0'): enable it to use it",
+                node.pos,
+            )
         known = [*v.sensors, *v.robot, *self.internal, *self.groups.names()]
         regions = list(v.regions.names) if v.regions is not None else []
         candidates = regions if region_context else known + regions

@@ -19,7 +19,6 @@ Fixes over LTLMoP (§7 there): "at least once" and a bare "stay there" work; mem
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 from fprimepy.logic.formula import Formula, Iff, Implies, Next, Not, Var, conj, disj
@@ -33,9 +32,8 @@ from fprimepy.spec.expressions import (
     Vocabulary,
     locative_key,
 )
-from fprimepy.spec.groups import Expansion
 
-__all__ = ("Lowered", "SentenceLowering", "Vocabulary", "locative_key", "lower_sentences")
+__all__ = ("Lowered", "SentenceLowering", "Vocabulary", "locative_key")
 
 
 @dataclass(frozen=True)
@@ -243,12 +241,3 @@ class SentenceLowering(ExpressionLowering):
             case ast.GroupDef() | ast.Correspondence():
                 return []
         raise AssertionError(s)
-
-
-def lower_sentences(
-    expansions: Sequence[Expansion], lowering: SentenceLowering, sources: dict[int, str]
-) -> list[tuple[Expansion, list[Lowered]]]:
-    """Lower every expanded sentence, in order."""
-    return [
-        (x, lowering.sentence(x.sentence, sources.get(x.sentence.pos.line, ""))) for x in expansions
-    ]

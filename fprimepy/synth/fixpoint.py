@@ -11,9 +11,10 @@ GR(1); a state formula ``J`` enters primed, which is the paper's state-based rea
 
 Implementation choices (each measured on the corpus, see ``tools/bench/synth.py``):
 
-* Gauss-Seidel outer iteration (JTLV, slugs, omega): after goal ``j``, ``Z := Z & Y_j``; a round
-  over all goals that changes nothing ends the fixpoint. Sound: ``Z`` stays above the greatest
-  fixpoint and ends as a post-fixpoint of the paper's operator.
+* Gauss-Seidel outer iteration (JTLV, slugs, omega): after goal ``j``, ``Z := Z & Y_j``; the
+  goals are taken cyclically and the fixpoint ends once ``n`` consecutive goals left ``Z``
+  unchanged (not at the end of a full round: that saves up to a round). Sound: ``Z`` stays above
+  the greatest fixpoint and ends as a post-fixpoint of the paper's operator.
 * Fixpoint recycling (slugs's ``--fixedPointRecycling``): the inner ``nu X`` for (goal j, Y step r,
   assumption i) starts from its value in the previous round instead of TRUE. Sound because ``Z``
   only shrinks, so every ``X[j][r][i]`` only shrinks; the iteration ``X := X & cpre(..X..)`` from
@@ -216,26 +217,31 @@ def solve_fixpoint(
     bdd = g.bdd
     not_assumptions = [~a for a in g.env_goals]
     z = bdd.true
+    n_goals = len(g.sys_goals)
     layers: list[GoalLayers] = [GoalLayers() for _ in g.sys_goals]
-    while True:
-        stats.rounds += 1
-        changed = False
-        for j, goal in enumerate(g.sys_goals):
-            previous = layers[j] if recycle and layers[j].y else None
-            layers[j] = _mu_y(g, z, goal, not_assumptions, previous, stats)
-            y_j = layers[j].y[-1] if layers[j].y else bdd.false
-            new_z = z & y_j
-            if progress is not None:
-                progress("fixpoint", stats.rounds, j, len(layers[j].y), new_z.dag_size)
-            if new_z != z:
-                z = new_z
-                changed = True
-                if early_exit and not initial_ok(g, z, semantics):
-                    stats.early_exit = True
-                    stats.seconds = time.perf_counter() - start_time
-                    return WinningRegion(z, layers, False, False, stats)
-        if not changed:
-            break
+    # cyclic Gauss-Seidel: stop once n consecutive goals left Z unchanged; each goal's layers
+    # were then computed with the final Z, and no goal is recomputed needlessly
+    stable = 0
+    step = 0
+    while stable < n_goals:
+        j = step % n_goals
+        stats.rounds = step // n_goals + 1
+        step += 1
+        previous = layers[j] if recycle and layers[j].y else None
+        layers[j] = _mu_y(g, z, g.sys_goals[j], not_assumptions, previous, stats)
+        y_j = layers[j].y[-1] if layers[j].y else bdd.false
+        new_z = z & y_j
+        if progress is not None:
+            progress("fixpoint", stats.rounds, j, len(layers[j].y), new_z.dag_size)
+        if new_z == z:
+            stable += 1
+            continue
+        z = new_z
+        stable = 0
+        if early_exit and not initial_ok(g, z, semantics):
+            stats.early_exit = True
+            stats.seconds = time.perf_counter() - start_time
+            return WinningRegion(z, layers, False, False, stats)
     stats.seconds = time.perf_counter() - start_time
     return WinningRegion(z, layers, initial_ok(g, z, semantics), True, stats)
 

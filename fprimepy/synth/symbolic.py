@@ -154,9 +154,15 @@ def _ordered_conjunction(nodes: Iterable[Node], bdd: Bdd) -> Node:
 
 
 def build_symbolic(
-    game: GR1Game, backend: Backend | str | None = None, *, reorder: bool = True
+    game: GR1Game,
+    backend: Backend | str | None = None,
+    *,
+    reorder: bool = True,
+    group_primes: bool = True,
 ) -> SymbolicGame:
     """The BDDs of ``game`` in a fresh manager of ``backend`` (or the given open manager).
+
+    ``group_primes``: with CUDD, keep each variable next to its primed copy during reordering.
 
     Raises:
         InputError: if the game is not well formed (e.g. nested ``next``).
@@ -170,7 +176,7 @@ def build_symbolic(
     for name in (*game.env_vars, *game.sys_vars):
         bdd.declare(name, prime_name(name))
         primes[name] = prime_name(name)
-    if be.name == "cudd":
+    if be.name == "cudd" and group_primes:
         for name in primes:
             bdd.group({name: 2})
     builder = FormulaBuilder(be)

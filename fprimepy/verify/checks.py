@@ -22,6 +22,7 @@ from typing import Literal
 
 import networkx as nx
 
+from fprimepy.errors import InputError
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import Conjunct, GR1Game
 from fprimepy.logic.types import StateId, VarName
@@ -360,7 +361,12 @@ def verify(
     ``"robotics"`` (slugs' ``--sysInitRoboticsSemantics``, LTLMoP's choice): every full valuation
     satisfying both initial conditions must be an initial state. Enumerations that would visit more
     than ``limit`` valuations are skipped and listed in :attr:`VerificationReport.unchecked`.
+
+    Raises:
+        InputError: if ``semantics`` is unknown.
     """
+    if semantics not in ("standard", "robotics"):
+        raise InputError(f"unknown semantics {semantics!r}; choose standard or robotics")
     checker = _Checker(game, aut, semantics, limit)
     n_transitions = sum(len(s.successors) for s in aut.states.values())
     if not checker.check_variables():

@@ -141,3 +141,46 @@ def test_unrealizable_specification_prints_the_diagnosis_and_exits_three(
     err = capsys.readouterr().err
     assert "has no strategy; nothing was generated" in err
     assert not (tmp_path / "dep").exists()
+
+
+TEAM = ROOT / "specs" / "rescap-rescar" / "team.yaml"
+
+
+async def test_team_links_wake_rescar_with_the_region_and_resume_rescap(tmp_path: Path) -> None:
+    from fprimepy.codegen import generate_team
+
+    folder = tmp_path / "team"
+    generate_team(TEAM, folder, autostart=0.5)
+    dep = run_with(folder)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        await dep.clock.sleep(25.0)
+        await dep.command("envManager.SET_ENV", ["ground_casualty", True])
+        await dep.clock.sleep(30.0)
+    signals = [(e.instance, e.text) for e in seen if e.name == "SIGNAL_SENT"]
+    assert signals[0][0] == "resCapExecutor"
+    assert signals[0][1].startswith("[ResCap] Signal find_casualty = 1 sent (region p")
+    assert ("resCarExecutor", "[ResCar] Signal ground_casualty = 0 sent (region )") in signals
+    car = [e.text for e in seen if e.instance == "resCarExecutor" and e.name == "ENV_UPDATE"]
+    assert car == [
+        ">> [ResCar] Environment Sensor Updates: find_casualty = 1",
+        ">> [ResCar] Environment Sensor Updates: find_casualty = 0",
+    ]
+    last_cap = [t for t in states(seen) if t.startswith("[ResCap]")][-1]
+    assert "ground_casualty[0]" in last_cap and "take_photo[0]" in last_cap  # patrolling again
+
+
+def test_team_link_to_an_unknown_sensor_names_the_line(tmp_path: Path) -> None:
+    from fprimepy.codegen import generate_team
+
+    team = tmp_path / "team.yaml"
+    team.write_text(
+        TEAM.read_text()
+        .replace("../rescap/", f"{RESCAP.parent}/")
+        .replace("../rescar/", f"{RESCAR.parent}/")
+        .replace("ResCar.find_casualty", "ResCar.find_casualties")
+    )
+    with pytest.raises(InputError, match=r"ResCar has no sensor 'find_casualties'; did you mean 'find_casualty'\?") as info:
+        generate_team(team, tmp_path / "dep")
+    assert info.value.location is not None and info.value.location.line == 10

@@ -141,3 +141,20 @@ def test_proposition_named_like_a_region_is_refused(make_project: Callable[..., 
     with pytest.raises(InputError) as info:
         compile_path(str(path))
     assert info.value.message == "'r2' is both an action and a region of the map; rename one"
+
+
+def test_disabled_proposition_says_it_is_disabled(tmp_path: Path) -> None:
+    source = Path("/work/shared/corpus/ltlmop/unsynth/unsynth_simple.spec").read_text()
+    spec = tmp_path / "u.spec"
+    spec.write_text(
+        source.replace(
+            "RegionFile: # Relative path of region description file\n../firefighting/",
+            "RegionFile: # Relative path of region description file\n/work/shared/corpus/ltlmop/firefighting/",
+        ).replace("Always porch", "Always not person")
+    )
+    with pytest.raises(InputError) as info:
+        compile_path(str(spec))
+    assert (
+        info.value.message
+        == "'person' is disabled in the project ('person, 0'): enable it to use it"
+    )

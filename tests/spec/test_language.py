@@ -192,3 +192,18 @@ def test_every_conjunct_names_its_sentence() -> None:
     }
     assert origins == {(1, "Env starts with false"), (4, "Visit r1")}
     assert [(s.line, s.kind) for s in compiled.sentences] == [(1, "EnvInit"), (4, "Plain")]
+
+
+def test_present_tense_robot_condition_in_an_assumption_warns() -> None:
+    compiled = compile_text("If you are in r1 then do not person", file="w.txt")
+    assert compiled.warnings[0] == (
+        "w.txt:1:15: warning: r1 is a robot proposition and should be in the past tense in an "
+        "environment safety requirement; it is read in the current state"
+    )
+
+
+def test_unused_propositions_are_reported() -> None:
+    compiled = compile_text("Do radio", file="u.txt")
+    assert compiled.warnings == (
+        "u.txt: warning: these propositions seem to be unused: person, fire, pick_up, carrying",
+    )

@@ -7,9 +7,11 @@ from pathlib import Path
 import pytest
 
 from fprimepy.spec import compile_path, load_project
+from tests.spec.speckit import reference, sentence_conjuncts
 
 SPECS = Path(__file__).resolve().parents[2] / "specs"
-PROJECTS = sorted(p for p in SPECS.glob("*/*.yaml") if p.name != "map.yaml")
+MISSIONS = ("rescap", "rescar", "alarm", "landmine")
+PROJECTS = sorted(p for m in MISSIONS for p in (SPECS / m).glob("*.yaml") if p.name != "map.yaml")
 
 THESIS_SENTENCES = [
     "Env starts with false;",
@@ -56,3 +58,23 @@ def test_collaboration_signals_of_examples_4_2_4_3_5_1() -> None:
     rescar = load_project(SPECS / "rescar" / "rescar.yaml")
     assert rescar.sensors == ("find_casualty",)
     assert rescar.action_names == ("any_region",)
+
+
+def test_rescap_formulas_are_those_of_thesis_section_4_1_2() -> None:
+    compiled = compile_path(str(SPECS / "rescap" / "rescap.yaml"))
+    got = sentence_conjuncts(compiled)
+    thesis = [
+        "[](next(e.ground_casualty) <-> next(s.take_photo))",
+        "[]((s.attack & !s.attack_over) -> next(s.attack_mode))",
+        "[](s.attack_over -> !next(s.attack_mode))",
+        "[]((s.attack_mode & !s.attack_over) -> next(s.attack_mode))",
+        "[]((!s.attack_mode & !s.attack) -> !next(s.attack_mode))",
+        "[]((!next(e.enemy) & next(s.attack_mode)) <-> next(s.attack_over))",
+        # the thesis prints this one without the negation of attack_mode (a typo)
+        "[]((next(e.enemy) & !next(s.attack_mode)) <-> next(s.attack))",
+    ]
+    for ltl in thesis:
+        assert reference("sys_safety", ltl) <= got, ltl
+    assert (
+        reference("sys_init", "!s.attack & !s.attack_over & !s.take_photo & !s.attack_mode") <= got
+    )

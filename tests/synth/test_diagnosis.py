@@ -325,3 +325,26 @@ def test_goals_that_fail_only_together_are_named_from_the_core() -> None:
     assert d.message == "System highlighted goal(s) inconsistent with transition relation: 1 2"
     assert d.goals == (1, 2)
     assert d.core == (frozen, on, off)
+
+
+def test_initial_values_no_initial_state_matches_standard_semantics() -> None:
+    start = c(And((alarm, Not(fire))), "Robot starts with alarm when there is no fire", 1)
+    g = game(sys_init=(start,))
+    d = diagnose(g, semantics="standard")
+    assert (d.kind, d.part, d.cause) == ("unrealizable", "init", "init_unrealizable")
+    assert d.core == (start,)
+    # with the robotics semantics the initial states are given: fire=0, alarm=1 only
+    assert diagnose(g, semantics="robotics").ok
+    code, out = replay(g)
+    assert code == 3
+    assert out.splitlines()[-2:] == [
+        "Start: sensors fire=1",
+        "Checkmate: no possible initial system state.",
+    ]
+
+
+def test_unknown_semantics_is_an_input_error() -> None:
+    from fprimepy.errors import InputError
+
+    with pytest.raises(InputError, match="unknown semantics 'fast'"):
+        diagnose(game(), semantics="fast")  # type: ignore[arg-type]

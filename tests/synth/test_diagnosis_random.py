@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import random
+from dataclasses import replace
 
 import networkx as nx
 import pytest
@@ -23,7 +24,7 @@ from fprimepy.logic import (
     Or,
     Var,
 )
-from fprimepy.logic.formula import evaluate
+from fprimepy.logic.formula import evaluate, variables
 from fprimepy.synth import solve
 from fprimepy.synth.diagnosis import compute_counterstrategy, counterstrategy, diagnose
 from fprimepy.synth.diagnosis.selection import Selection
@@ -84,8 +85,6 @@ def goal_holds(f: Formula, cur: dict[str, bool], nxt: dict[str, bool]) -> bool:
 
 
 def _has_next(f: Formula) -> bool:
-    from fprimepy.logic.formula import variables
-
     return any(primed for _, primed in variables(f))
 
 
@@ -165,7 +164,6 @@ def test_random_strategies_verify_and_counterstrategies_win(semantics: str) -> N
 
 def keep_only(game: GR1Game, core: tuple[Conjunct, ...]) -> GR1Game:
     """``game`` with the system's sentences cut down to ``core`` (assumptions kept)."""
-    from dataclasses import replace
 
     def part(conjuncts: tuple[Conjunct, ...]) -> tuple[Conjunct, ...]:
         return tuple(c for c in conjuncts if any(c is k for k in core))

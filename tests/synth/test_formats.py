@@ -188,3 +188,11 @@ def test_write_automaton_picks_format_from_suffix_and_writes_atomically(tmp_path
 def test_unreadable_file_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="cannot read automaton"):
         read_automaton(tmp_path / "missing.aut")
+
+
+def test_region_bits_are_written_last_as_ltlmop_does() -> None:
+    aut = small()
+    shuffled = Automaton(("person",), ("bit0", "radio", "bit1"), aut.states, aut.initial, ENC)
+    assert to_aut_text(shuffled).splitlines()[0] == (
+        "State 0 with rank 0 -> <person:0, radio:0, bit0:0, bit1:0>"
+    )

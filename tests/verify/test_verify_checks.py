@@ -5,8 +5,10 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
+import pytest
 from rich.console import Console
 
+from fprimepy.errors import InputError
 from fprimepy.logic import (
     And,
     Automaton,
@@ -318,3 +320,19 @@ def test_ltlmop_demo_without_assumption_fails_on_visit_r4() -> None:
     report = verify(demo_game(assume_no_person=False), aut)
     goals = {p.origin.text for p in report.of_kind("goal_avoiding_cycle") if p.origin}
     assert goals == {"Visit r1", "Visit r4"}
+
+
+def test_unknown_semantics_is_an_input_error() -> None:
+    with pytest.raises(InputError, match="unknown semantics 'fast'"):
+        verify(alarm_game(), GOOD, semantics="fast")  # type: ignore[arg-type]
+
+
+def test_verifier_shares_no_code_with_the_solver() -> None:
+    import subprocess
+    import sys
+
+    probe = "import sys, fprimepy.verify; print(sorted(m for m in sys.modules if 'synth' in m))"
+    result = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, check=True, timeout=60
+    )
+    assert result.stdout.strip() == "[]"

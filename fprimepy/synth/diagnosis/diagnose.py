@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from fprimepy.errors import InputError
 from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth.diagnosis.analysis import find_cause
 from fprimepy.synth.diagnosis.core import minimal_core
@@ -10,9 +11,15 @@ from fprimepy.synth.diagnosis.report import Diagnosis, kind_of, ltlmop_message, 
 from fprimepy.synth.diagnosis.selection import Selection
 from fprimepy.synth.fixpoint import Semantics
 from fprimepy.synth.game_checks import check_game
+from fprimepy.synth.solver import SEMANTICS
 from fprimepy.synth.symbolic import build_symbolic
 
 __all__ = ("counterstrategy", "diagnose")
+
+
+def _check_semantics(semantics: str) -> None:
+    if semantics not in SEMANTICS:
+        raise InputError(f"unknown semantics {semantics!r}; choose one of {', '.join(SEMANTICS)}")
 
 
 def diagnose(
@@ -29,8 +36,9 @@ def diagnose(
     ``kind == "realizable"``. ``core=False`` skips the core search (one solve per sentence).
 
     Raises:
-        InputError: if the game is ill formed.
+        InputError: if the game is ill formed or ``semantics`` is unknown.
     """
+    _check_semantics(semantics)
     check_game(game)
     sel = Selection(game, backend)
     cause = find_cause(sel, semantics)
@@ -72,6 +80,7 @@ def counterstrategy(
         InputError: if the game is ill formed.
         OverflowError: if it would have more than ``max_states`` states.
     """
+    _check_semantics(semantics)
     check_game(game)
     symbolic = build_symbolic(game, backend)
     return compute_counterstrategy(symbolic, semantics).automaton(max_states=max_states)

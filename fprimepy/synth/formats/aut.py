@@ -57,12 +57,17 @@ def _rank_text(state: AutState) -> str:
 
 
 def to_aut_text(aut: Automaton) -> str:
-    """The automaton in LTLMoP's ``.aut`` text: inputs first, then outputs, ``0``/``1`` values."""
+    """The automaton in LTLMoP's ``.aut`` text: inputs first, then outputs, ``0``/``1`` values.
+
+    Outputs keep their order, except that the region bits come last, as LTLMoP writes them.
+    """
+    bits = aut.region_encoding.bits if aut.region_encoding is not None else ()
+    outputs = [v for v in aut.sys_vars if v not in bits] + [v for v in bits if v in aut.sys_vars]
     lines: list[str] = []
     for sid in sorted(aut.states):
         state = aut.states[sid]
         values = [f"{v}:{int(state.inputs[v])}" for v in aut.env_vars]
-        values += [f"{v}:{int(state.outputs[v])}" for v in aut.sys_vars]
+        values += [f"{v}:{int(state.outputs[v])}" for v in outputs]
         lines.append(f"State {sid} with rank {_rank_text(state)} -> <{', '.join(values)}>")
         if state.successors:
             lines.append("\tWith successors : " + ", ".join(str(s) for s in state.successors))
