@@ -54,7 +54,7 @@ def _cmd(args: argparse.Namespace) -> int:
         except ConnectionError as exc:
             raise RuntimeFault(str(exc)) from None
         try:
-            return await ground.send_encoded(definition, encoded, timeout=args.timeout)
+            return await ground.send_encoded(definition, encoded, within=args.timeout)
         except TimeoutError:
             return None
         finally:

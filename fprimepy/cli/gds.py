@@ -38,7 +38,9 @@ def _gds(args: argparse.Namespace) -> int:
         log = RunLog(folder)
 
         def prepare(ground: object) -> None:
-            apps.append(ConsoleApp(ground, title=f"fprimepy gds {args.topology or args.connect}", log=log))
+            apps.append(
+                ConsoleApp(ground, title=f"fprimepy gds {args.topology or args.connect}", log=log)
+            )
 
         try:
             async with open_ground(

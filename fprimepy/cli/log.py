@@ -20,7 +20,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     show.add_argument("--search", default="", metavar="TEXT", help="only events containing TEXT")
     show.add_argument("--commands", action="store_true", help="also list the commands sent")
-    show.add_argument("--telemetry", action="store_true", help="also list the last value of each channel")
+    show.add_argument(
+        "--telemetry", action="store_true", help="also list the last value of each channel"
+    )
     show.set_defaults(func=_show)
 
 
@@ -40,12 +42,16 @@ def _show(args: argparse.Namespace) -> int:
     if not folder.is_dir():
         raise InputError("not a log folder", Location(str(folder)))
     if not any((folder / f"{n}.jsonl").exists() for n in ("events", "telemetry", "commands")):
-        raise InputError("no events.jsonl, telemetry.jsonl or commands.jsonl here", Location(str(folder)))
+        raise InputError(
+            "no events.jsonl, telemetry.jsonl or commands.jsonl here", Location(str(folder))
+        )
     severity = None
     if args.severity is not None:
         severity = Severity.__members__.get(args.severity.upper())
         if severity is None:
-            close = difflib.get_close_matches(args.severity.upper(), list(Severity.__members__), n=1)
+            close = difflib.get_close_matches(
+                args.severity.upper(), list(Severity.__members__), n=1
+            )
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise InputError(f"--severity: unknown severity {args.severity!r}{hint}")
     keep = EventFilter(set(args.component), severity, args.search)
@@ -56,7 +62,9 @@ def _show(args: argparse.Namespace) -> int:
     if args.commands:
         for _, c in read_jsonl(folder / "commands.jsonl"):
             shown = " ".join(str(a) for a in c.get("args", []))
-            console.print(f"{c.get('time', 0):.6f} command {c.get('command')} {shown} -> {c.get('response')}")
+            console.print(
+                f"{c.get('time', 0):.6f} command {c.get('command')} {shown} -> {c.get('response')}"
+            )
     if args.telemetry:
         latest: dict[str, dict[str, object]] = {}
         for _, t in read_jsonl(folder / "telemetry.jsonl"):

@@ -58,8 +58,14 @@ def _run(args: argparse.Namespace) -> int:
     from fprimepy.gds.session import open_ground, remote_dictionary
 
     dictionary = (
-        remote_dictionary(args.dictionary) if args.connect else load_dictionary(args.topology or "")
-    ) if (args.connect or args.topology) else None
+        (
+            remote_dictionary(args.dictionary)
+            if args.connect
+            else load_dictionary(args.topology or "")
+        )
+        if (args.connect or args.topology)
+        else None
+    )
     if dictionary is None:
         from fprimepy.errors import InputError
 
@@ -68,7 +74,9 @@ def _run(args: argparse.Namespace) -> int:
     console = Console(highlight=False, soft_wrap=True)
 
     def show(step: Step, response: CmdResponse, at: float) -> None:
-        console.print(f"{at:.6f} {args.file}:{step.line} {step.command.name}: {response.name}", markup=False)
+        console.print(
+            f"{at:.6f} {args.file}:{step.line} {step.command.name}: {response.name}", markup=False
+        )
 
     async def main() -> int:
         async with open_ground(
@@ -82,5 +90,7 @@ def _run(args: argparse.Namespace) -> int:
         return 0 if failed is None else int(failed[1])
 
     code = asyncio.run(main())
-    console.print(f"sequence {args.file}: " + ("done" if code == 0 else f"stopped (response {code})"))
+    console.print(
+        f"sequence {args.file}: " + ("done" if code == 0 else f"stopped (response {code})")
+    )
     return code

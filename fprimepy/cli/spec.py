@@ -23,6 +23,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
     check = verbs.add_parser("check", help="parse and lower a specification; print a summary")
     check.add_argument("file", help="an LTLMoP .spec, a project .yaml or a GR(1) .yaml")
+    check.add_argument(
+        "--ltl", action="store_true", help="also print every sentence with the LTL it became"
+    )
     check.set_defaults(func=_check)
 
     comp = verbs.add_parser("compile", help="write the GR(1) game as JSON, .slugsin or JTLV")
@@ -53,7 +56,10 @@ def _check(args: argparse.Namespace) -> int:
     from fprimepy.spec import compile_path
 
     compiled = compile_path(args.file)
-    Console(highlight=False).print(compiled)
+    console = Console(highlight=False)
+    console.print(compiled)
+    if args.ltl:
+        console.print(compiled.ltl_table())
     return 0
 
 

@@ -17,7 +17,14 @@ from fprimepy.gds.ground import Ground, LocalGround, RemoteGround
 from fprimepy.gds.link import GroundLink
 from fprimepy.gds.packets import PacketType, decode_packet, encode_command
 from fprimepy.gds.runlog import EventFilter, RunLog
-from fprimepy.gds.sequence import Sequence, SequenceResult, Step, load_sequence, parse_sequence, run_sequence
+from fprimepy.gds.sequence import (
+    Sequence,
+    SequenceResult,
+    Step,
+    load_sequence,
+    parse_sequence,
+    run_sequence,
+)
 
 __all__ = (
     "Arg",

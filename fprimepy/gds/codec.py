@@ -179,7 +179,9 @@ def event_packet(dictionary: Dictionary, record: EventRecord) -> bytes:
     """The LOG packet of an event record (its arguments serialized by the dictionary's types)."""
     definition = dictionary.event_ids.get(record.id)
     if definition is None:
-        raise PacketError(f"event id {record.id:#x} ({record.qualified_name}) is not in the dictionary")
+        raise PacketError(
+            f"event id {record.id:#x} ({record.qualified_name}) is not in the dictionary"
+        )
     body = b"".join(serialize(a.type, v) for a, v in zip(definition.args, record.args, strict=True))
     return encode_event(record.id, record.time, body)
 
@@ -187,7 +189,9 @@ def event_packet(dictionary: Dictionary, record: EventRecord) -> bytes:
 def telemetry_packet(dictionary: Dictionary, record: TlmRecord) -> bytes:
     definition = dictionary.channel_ids.get(record.id)
     if definition is None:
-        raise PacketError(f"channel id {record.id:#x} ({record.qualified_name}) is not in the dictionary")
+        raise PacketError(
+            f"channel id {record.id:#x} ({record.qualified_name}) is not in the dictionary"
+        )
     return encode_telemetry(record.id, record.time, serialize(definition.type, record.value))
 
 
@@ -202,7 +206,13 @@ def decode_event(dictionary: Dictionary, packet: EventPacket) -> EventRecord:
         raise PacketError(f"event {definition.name}: {exc}") from None
     spec = EventSpec(definition.short_name, definition.severity, definition.format, ())
     return EventRecord(
-        packet.id, definition.instance, definition.short_name, definition.severity, packet.time, args, spec.text(args)
+        packet.id,
+        definition.instance,
+        definition.short_name,
+        definition.severity,
+        packet.time,
+        args,
+        spec.text(args),
     )
 
 

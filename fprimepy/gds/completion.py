@@ -28,9 +28,10 @@ class CommandCompleter(Completer):
 
     def __init__(self, dictionary: Dictionary) -> None:
         self.dictionary = dictionary
-        self.instances = sorted({c.rsplit(".", 1)[0] for c in dictionary.commands} | {
-            e.rsplit(".", 1)[0] for e in dictionary.events
-        })
+        self.instances = sorted(
+            {c.rsplit(".", 1)[0] for c in dictionary.commands}
+            | {e.rsplit(".", 1)[0] for e in dictionary.events}
+        )
 
     def candidates(self, text: str) -> list[tuple[str, str]]:
         """``(completion, description)`` pairs for the last word of ``text``."""
@@ -57,7 +58,9 @@ class CommandCompleter(Completer):
                 return [(i, "instance") for i in self.instances if i.startswith(current)]
             if words[1] == "severity" and index == 1:
                 return [
-                    (s.name, "and more severe") for s in Severity if s.name.startswith(current.upper())
+                    (s.name, "and more severe")
+                    for s in Severity
+                    if s.name.startswith(current.upper())
                 ]
             return []
         if head == "seq" and index == 0:
@@ -74,7 +77,9 @@ class CommandCompleter(Completer):
                 if m.name.startswith(current) or m.name.startswith(current.upper())
             ]
         if arg.type_name == "bool":
-            return [(v, f"{arg.name}: bool") for v in ("true", "false") if v.startswith(current.lower())]
+            return [
+                (v, f"{arg.name}: bool") for v in ("true", "false") if v.startswith(current.lower())
+            ]
         return []
 
     def get_completions(

@@ -189,9 +189,11 @@ class ConsoleState:
         if not words or words[0] == "clear":
             self.filter = EventFilter()
         elif words[0] == "component":
-            unknown = [w for w in words[1:] if not any(
-                e.startswith(w + ".") for e in self.dictionary.events
-            )]
+            unknown = [
+                w
+                for w in words[1:]
+                if not any(e.startswith(w + ".") for e in self.dictionary.events)
+            ]
             if unknown or len(words) < 2:
                 self.status = Text(
                     f"no component {unknown[0]!r}" if unknown else "filter component NAME..",
@@ -224,7 +226,9 @@ class ConsoleState:
 class ConsoleApp:
     """The full-screen console on a :class:`~fprimepy.gds.ground.Ground`."""
 
-    def __init__(self, ground: Any, *, title: str = "fprimepy gds", log: RunLog | None = None) -> None:
+    def __init__(
+        self, ground: Any, *, title: str = "fprimepy gds", log: RunLog | None = None
+    ) -> None:
         self.ground = ground
         self.state = ConsoleState(ground.dictionary, log)
         self.title = title
@@ -280,7 +284,11 @@ class ConsoleApp:
             return 100
 
     def _events_title(self) -> str:
-        extra = f" filter: {self.state.filter.describe()}" if self.state.filter.describe() != "none" else ""
+        extra = (
+            f" filter: {self.state.filter.describe()}"
+            if self.state.filter.describe() != "none"
+            else ""
+        )
         back = f" (scrolled back {self.state.scroll})" if self.state.scroll else ""
         return f"Events{extra}{back}"
 
@@ -394,7 +402,9 @@ class ConsoleApp:
         result = await run_sequence(sequence, self.ground, on_step=step)
         failed = result.failed
         if failed is None:
-            self.state.status = Text(f"sequence {path} done: {len(sequence)} command(s) OK", style="green")
+            self.state.status = Text(
+                f"sequence {path} done: {len(sequence)} command(s) OK", style="green"
+            )
         else:
             self.state.status = Text(
                 f"sequence {path} stopped at line {failed[0].line}: {failed[1].name}", style="red"

@@ -36,7 +36,15 @@ from fprimepy.core.types import (
 from fprimepy.errors import InputError, Location
 from fprimepy.gds.packets import PacketType
 
-__all__ = ("Arg", "ChannelDef", "CommandDef", "Dictionary", "EventDef", "ParamDef", "load_dictionary")
+__all__ = (
+    "Arg",
+    "ChannelDef",
+    "CommandDef",
+    "Dictionary",
+    "EventDef",
+    "ParamDef",
+    "load_dictionary",
+)
 
 FRAMEWORK_VERSION = "4.1.0"
 DICTIONARY_SPEC_VERSION = "1.0.0"
@@ -161,7 +169,9 @@ class Dictionary:
             f"{len(self.channels)} channels>"
         )
 
-    def command(self, name: str, where: Location | None = None, line: str | None = None) -> CommandDef:
+    def command(
+        self, name: str, where: Location | None = None, line: str | None = None
+    ) -> CommandDef:
         """The command ``instance.MNEMONIC``.
 
         Raises:
@@ -220,13 +230,17 @@ class Dictionary:
                     )
                 )
             for p in model.params.values():
-                params.append(ParamDef(f"{instance}.{p.name}", base + (p.id or 0), p.type, p.default))
+                params.append(
+                    ParamDef(f"{instance}.{p.name}", base + (p.id or 0), p.type, p.default)
+                )
         return cls(topology.name, commands, events, channels, params)
 
     # ------------------------------------------------------------------ JSON
     def enum_name(self, cls_: type[enum.IntEnum]) -> str:
-        return _FW_ENUMS.get(cls_) or getattr(cls_, "__fprimepy_qualified__", None) or (
-            f"{self.name}.{cls_.__name__}"
+        return (
+            _FW_ENUMS.get(cls_)
+            or getattr(cls_, "__fprimepy_qualified__", None)
+            or (f"{self.name}.{cls_.__name__}")
         )
 
     def _type_json(self, annotation: Any, enums: dict[str, type[enum.IntEnum]]) -> dict[str, Any]:
@@ -336,7 +350,11 @@ class Dictionary:
 
             commands = [
                 CommandDef(
-                    c["name"], c["opcode"], args(c), c.get("commandKind", "sync"), c.get("annotation", "")
+                    c["name"],
+                    c["opcode"],
+                    args(c),
+                    c.get("commandKind", "sync"),
+                    c.get("annotation", ""),
                 )
                 for c in data["commands"]
             ]
@@ -377,7 +395,9 @@ class Dictionary:
                 meta.get("projectVersion", "0.1.0"),
             )
         except (KeyError, TypeError, AttributeError) as exc:
-            raise InputError(f"malformed dictionary: missing or bad field {exc}", Location(source)) from None
+            raise InputError(
+                f"malformed dictionary: missing or bad field {exc}", Location(source)
+            ) from None
 
 
 def _primitive_json(name: str, size: int) -> dict[str, Any]:
@@ -446,7 +466,12 @@ def _framework_types() -> list[dict[str, Any]]:
 
 def _framework_constants() -> list[dict[str, Any]]:
     def const(name: str, prim: str, value: int) -> dict[str, Any]:
-        return {"kind": "constant", "qualifiedName": name, "type": _primitive_json(prim, 0), "value": value}
+        return {
+            "kind": "constant",
+            "qualifiedName": name,
+            "type": _primitive_json(prim, 0),
+            "value": value,
+        }
 
     return [
         const("FW_FIXED_LENGTH_STRING_SIZE", "U32", 256),
@@ -461,12 +486,14 @@ def _json_value(value: Any, dictionary: Dictionary) -> Any:
     return value
 
 
-def _annotation_of(t: dict[str, Any], defs: dict[str, Any], cache: dict[str, Any], source: str) -> Any:
+def _annotation_of(
+    t: dict[str, Any], defs: dict[str, Any], cache: dict[str, Any], source: str
+) -> Any:
     name = t["name"]
     if name in _PRIMITIVES:
         return _PRIMITIVES[name]
     if name == "string" or t.get("kind") == "string":
-        return String[int(t.get("size", 80))]
+        return String.__class_getitem__(int(t.get("size", 80)))
     if name in cache:
         return cache[name]
     d = defs.get(name)

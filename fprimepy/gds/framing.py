@@ -166,16 +166,16 @@ class CcsdsFraming:
 
     def frame_many(self, packets: list[bytes]) -> bytes:
         if self.role == "ground":
-            return b"".join(self._tc_frame(self._space_packet(p, telecommand=True)) for p in packets)
+            return b"".join(
+                self._tc_frame(self._space_packet(p, telecommand=True)) for p in packets
+            )
         return self._tm_frames([self._space_packet(p, telecommand=False) for p in packets])
 
     def _tc_frame(self, space_packet: bytes) -> bytes:
         length = len(space_packet) + TC_HEADER_SIZE + 2 - 1
         if length >= 1023:
             raise ValueError(f"packet of {len(space_packet)} bytes is too long for a TC frame")
-        header = struct.pack(
-            ">HHB", (1 << 13) | self.scid, (self.vcid << 10) | (length & 0x3FF), 0
-        )
+        header = struct.pack(">HHB", (1 << 13) | self.scid, (self.vcid << 10) | (length & 0x3FF), 0)
         body = header + space_packet
         return body + struct.pack(">H", crc16_ccitt(body))
 

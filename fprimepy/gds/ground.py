@@ -138,16 +138,18 @@ class RemoteGround:
         self.bad_packets = 0
         self.closed = asyncio.Event()
 
-    async def connect(self, host: str, port: int, *, timeout: float = 5.0) -> None:
+    async def connect(self, host: str, port: int, *, within: float = 5.0) -> None:
         """Connect to a serving deployment.
 
         Raises:
-            ConnectionError: if nothing answers at ``host:port`` within ``timeout`` seconds.
+            ConnectionError: if nothing answers at ``host:port`` within ``within`` seconds.
         """
         try:
-            reader, writer = await asyncio.wait_for(asyncio.open_connection(host, port), timeout)
-        except (OSError, asyncio.TimeoutError) as exc:
-            raise ConnectionError(f"cannot connect to {host}:{port}: {exc or 'timed out'}") from None
+            reader, writer = await asyncio.wait_for(asyncio.open_connection(host, port), within)
+        except (TimeoutError, OSError) as exc:
+            raise ConnectionError(
+                f"cannot connect to {host}:{port}: {exc or 'timed out'}"
+            ) from None
         self._stream = PacketStream(reader, writer, make_framing(self.framing_name, "ground"))
         self._stream.start()
         self._reader_task = asyncio.get_running_loop().create_task(self._read())
@@ -189,26 +191,26 @@ class RemoteGround:
         self._stream.send(encode_command(definition.opcode, args))
 
     async def command(
-        self, name: str, values: Sequence[Any] = (), *, timeout: float = 10.0
+        self, name: str, values: Sequence[Any] = (), *, within: float = 10.0
     ) -> CmdResponse:
         definition = self.dictionary.command(name)
-        return await self.send_encoded(definition, encode_args(definition, values), timeout=timeout)
+        return await self.send_encoded(definition, encode_args(definition, values), within=within)
 
     async def send_encoded(
-        self, definition: CommandDef, args: bytes, *, timeout: float = 10.0
+        self, definition: CommandDef, args: bytes, *, within: float = 10.0
     ) -> CmdResponse:
         """Send and wait for the dispatcher's verdict.
 
         Raises:
-            TimeoutError: if no completion event arrives within ``timeout`` seconds.
+            TimeoutError: if no completion event arrives within ``within`` seconds.
         """
         future = self.tracker.expect(definition.opcode)
         self.send(definition, args)
         try:
-            return await asyncio.wait_for(asyncio.shield(future), timeout)
-        except asyncio.TimeoutError:
+            return await asyncio.wait_for(asyncio.shield(future), within)
+        except TimeoutError:
             self.tracker.forget(definition.opcode, future)
-            raise TimeoutError(f"no response to {definition.name} within {timeout} s") from None
+            raise TimeoutError(f"no response to {definition.name} within {within} s") from None
 
     def now(self) -> float:
         return time.time()

@@ -96,19 +96,19 @@ class PacketStream:
             for packet in self.framing.deframe(data):
                 yield packet
 
-    async def close(self, timeout: float = 2.0) -> None:
-        """Write what is queued (within ``timeout``), then close the connection."""
+    async def close(self, within: float = 2.0) -> None:
+        """Write what is queued (for up to ``within`` seconds), then close the connection."""
         self._closed = True
         self._wake.set()
         if self._writer_task is not None:
             with contextlib.suppress(asyncio.TimeoutError, asyncio.CancelledError):
-                await asyncio.wait_for(asyncio.shield(self._writer_task), timeout)
+                await asyncio.wait_for(asyncio.shield(self._writer_task), within)
             self._writer_task.cancel()
             with contextlib.suppress(asyncio.CancelledError, ConnectionError, OSError):
                 await self._writer_task
         self.writer.close()
         with contextlib.suppress(ConnectionError, OSError, asyncio.TimeoutError):
-            await asyncio.wait_for(self.writer.wait_closed(), timeout)
+            await asyncio.wait_for(self.writer.wait_closed(), within)
 
 
 class GroundLink:
@@ -197,13 +197,13 @@ class GroundLink:
                 self._connected.clear()
             await stream.close()
 
-    async def wait_connected(self, timeout: float = 10.0) -> None:
+    async def wait_connected(self, within: float = 10.0) -> None:
         """Return once a peer is connected.
 
         Raises:
-            TimeoutError: if none connects within ``timeout`` seconds.
+            TimeoutError: if none connects within ``within`` seconds.
         """
-        await asyncio.wait_for(self._connected.wait(), timeout)
+        await asyncio.wait_for(self._connected.wait(), within)
 
     # ------------------------------------------------------------------ client and server
     async def connect(
@@ -220,7 +220,7 @@ class GroundLink:
                 reader, writer = await asyncio.wait_for(
                     asyncio.open_connection(host, port), timeout=5.0
                 )
-            except (OSError, asyncio.TimeoutError):
+            except (TimeoutError, OSError):
                 failures += 1
                 await asyncio.sleep(retry_interval)
                 continue

@@ -22,7 +22,9 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
         "--gds", default=None, metavar="HOST:PORT", help="connect to a ground system (fprime-gds)"
     )
     g.add_argument("-a", "--address", default=None, metavar="HOST", help="ground system host")
-    g.add_argument("-p", "--port", type=int, default=None, metavar="PORT", help="ground system port")
+    g.add_argument(
+        "-p", "--port", type=int, default=None, metavar="PORT", help="ground system port"
+    )
     g.add_argument(
         "--serve", default=None, metavar="HOST:PORT", help="accept ground clients (fprimepy gds)"
     )
@@ -34,7 +36,9 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
     )
 
 
-async def run_with_ground(deployment: Any, args: argparse.Namespace, body: Awaitable[T], console: Any) -> T:
+async def run_with_ground(
+    deployment: Any, args: argparse.Namespace, body: Awaitable[T], console: Any
+) -> T:
     """Await ``body`` with the ground link the options ask for (none: just ``body``)."""
     from fprimepy.gds.address import DEFAULT_HOST, parse_address
     from fprimepy.gds.link import GroundLink
@@ -53,11 +57,15 @@ async def run_with_ground(deployment: Any, args: argparse.Namespace, body: Await
     link = GroundLink(deployment, framing=args.framing)
     if target is not None:
         host, port = target
-        console.print(f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)[/dim]")
+        console.print(
+            f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)[/dim]"
+        )
         return await link.run_with(body, mode="connect", host=host, port=port)
     host, port = parse_address(args.serve, option="--serve")
 
     def ready(lk: GroundLink) -> None:
-        console.print(f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)[/dim]")
+        console.print(
+            f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)[/dim]"
+        )
 
     return await link.run_with(body, mode="serve", host=host, port=port, on_ready=ready)

@@ -163,8 +163,10 @@ def parse_sequence(text: str, dictionary: Dictionary, source: str = "<sequence>"
             raise fail(err, name_token.col)
         arg_tokens = tokens[2:]
         if len(arg_tokens) != len(definition.args):
-            col = arg_tokens[len(definition.args)].col if len(arg_tokens) > len(definition.args) else (
-                len(body.rstrip()) + 1
+            col = (
+                arg_tokens[len(definition.args)].col
+                if len(arg_tokens) > len(definition.args)
+                else (len(body.rstrip()) + 1)
             )
             raise fail(
                 f"{definition.name} takes {len(definition.args)} argument(s), got "

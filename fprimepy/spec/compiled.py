@@ -44,6 +44,30 @@ class CompiledSpec:
     def sentence_at(self, line: int) -> SentenceInfo | None:
         return next((s for s in self.sentences if s.line == line), None)
 
+    def ltl_table(self) -> Table:
+        """Each sentence with the conjuncts it became (infix, ``x'`` for the next value)."""
+        from fprimepy.spec.json_game import infix
+        from fprimepy.spec.readable import readable
+
+        table = Table(title=f"{self.project.name}: sentences and their LTL", show_lines=True)
+        table.add_column("line", justify="right")
+        table.add_column("sentence")
+        table.add_column("part")
+        table.add_column("formula")
+        for info in self.sentences:
+            if not info.conjuncts:
+                table.add_row(str(info.line), Text(info.text), "-", "")
+                continue
+            for i, (part, formula) in enumerate(info.conjuncts):
+                first = i == 0
+                table.add_row(
+                    str(info.line) if first else "",
+                    Text(info.text) if first else "",
+                    part,
+                    Text(infix(readable(formula, self.regions))),
+                )
+        return table
+
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         game = self.game
         props = Table(title=f"{self.project.name}: propositions", show_edge=False)

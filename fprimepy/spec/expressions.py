@@ -111,6 +111,12 @@ class ExpressionLowering:
             node.name, known + regions, n=1
         )
         hint = f"; did you mean {close[0]!r}?" if close else ""
+        if v.regions is not None and node.name in v.regions.excluded:
+            return self._error(
+                f"{node.name!r} is an obstacle or the boundary of the map, not a region the "
+                "robot can be in",
+                node.pos,
+            )
         if region_context:
             where = f"the map {v.map_file}" if v.map_file else "the map"
             if v.regions is None:

@@ -69,5 +69,9 @@ def decompose_project(
     graph = decomposition.adjacency
     adjacency = {p: frozenset(graph.neighbors(p)) if p in graph else frozenset() for p in pieces}
     mapping = {k: tuple(v) for k, v in decomposition.mapping.items()}
-    regions = Regions(make_encoding(pieces, project.options.region_encoding), mapping, adjacency)
+    excluded = {r.name for r in region_map.obstacles}
+    if region_map.boundary is not None:
+        excluded.add(region_map.boundary.name)
+    encoding = make_encoding(pieces, project.options.region_encoding)
+    regions = Regions(encoding, mapping, adjacency, frozenset(excluded - set(mapping)))
     return decomposition, regions

@@ -37,6 +37,8 @@ class Regions:
     encoding: RegionEncoding
     mapping: Mapping[str, tuple[str, ...]]
     adjacency: Mapping[str, frozenset[str]]
+    #: regions of the map that are not propositions: obstacles and the boundary
+    excluded: frozenset[str] = frozenset()
 
     @property
     def pieces(self) -> tuple[str, ...]:

@@ -158,3 +158,19 @@ def test_disabled_proposition_says_it_is_disabled(tmp_path: Path) -> None:
         info.value.message
         == "'person' is disabled in the project ('person, 0'): enable it to use it"
     )
+
+
+def test_obstacle_is_not_a_region_the_robot_can_be_in(tmp_path: Path) -> None:
+    source = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec").read_text()
+    (tmp_path / "floorplan.regions").write_text(
+        Path("/work/shared/corpus/ltlmop/firefighting/floorplan.regions").read_text()
+    )
+    spec = tmp_path / "ff.spec"
+    spec.write_text(source.replace("Robot starts in porch with false", "Robot starts in wall1"))
+    with pytest.raises(InputError) as info:
+        compile_path(str(spec))
+    assert info.value.location is not None
+    assert (info.value.location.line, info.value.location.col) == (51, 17)
+    assert info.value.message == (
+        "'wall1' is an obstacle or the boundary of the map, not a region the robot can be in"
+    )

@@ -3,6 +3,7 @@ with ``ambiguity="explicit"`` has no ``_ambig`` node, so the default resolution 
 
 from __future__ import annotations
 
+import functools
 from importlib import resources
 from pathlib import Path
 
@@ -16,6 +17,7 @@ CORPUS = Path("/work/shared/corpus/ltlmop")
 SPECS = Path(__file__).resolve().parents[2] / "specs"
 
 
+@functools.cache
 def _explicit() -> lark.Lark:
     grammar = resources.files("fprimepy.spec").joinpath("structured_english.lark").read_text()
     return lark.Lark(grammar, parser="earley", lexer="basic", ambiguity="explicit")

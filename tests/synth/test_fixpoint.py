@@ -147,6 +147,29 @@ def test_progress_stays_quiet_for_short_runs() -> None:
     assert out.getvalue() == ""
 
 
+def test_progress_shows_round_goal_and_sizes_once_the_run_is_slow() -> None:
+    out = io.StringIO()
+    console = Console(file=out, force_terminal=True, width=80, color_system=None)
+    with FixpointProgress(True, delay=0.0, console=console) as hook:
+        hook("fixpoint", 2, 4, 3, 42)
+    assert "fixpoint: round 2, goal 5, 3 Y steps, |Z| = 42 nodes" in out.getvalue()
+
+
+def test_solution_renders_its_verdict_and_figures() -> None:
+    out = io.StringIO()
+    Console(file=out, width=80, color_system=None).print(solve(door_game(env_opens_door=True)))
+    lines = out.getvalue().splitlines()
+    assert lines[0] == "test: realizable (standard semantics, dd.cudd)"
+    assert [line.split()[0] for line in lines[1:]] == [
+        "BDD",
+        "fixpoint",
+        "iterations",
+        "cpre",
+        "winning",
+        "transitions",
+    ]
+
+
 def test_stats_count_the_iterations() -> None:
     stats = solve(door_game(env_opens_door=True)).stats
     assert stats.rounds >= 1 and stats.y_steps >= 2 and stats.cpre_calls >= stats.y_steps

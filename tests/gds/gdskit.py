@@ -1,0 +1,44 @@
+"""Shared pieces of the ground-system tests: the reference topology and deployments on it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from fprimepy import VirtualClock
+from fprimepy.topology import Deployment, load_topology
+
+ROOT = Path(__file__).resolve().parents[2]
+REF = ROOT / "topologies" / "ref.yaml"
+
+SEQUENCER_TOPOLOGY = """\
+topology: SeqRef
+instances:
+  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x0100, queue_size: 64}
+  eventLogger: {class: components.svc.EventLogger,       base_id: 0x0200, queue_size: 256}
+  tlmStore:    {class: components.svc.TelemetryStore,    base_id: 0x0300}
+  timeSource:  {class: components.svc.TimeSource,        base_id: 0x0500}
+  cmdSeq:      {class: components.svc.CmdSequencer,      base_id: 0x0600}
+  counter:     {class: components.demo.Counter,          base_id: 0x1200}
+connections:
+  - cmdSeq.comCmdOut -> cmdDisp.seqCmdBuff[0]
+  - cmdDisp.seqCmdStatus[0] -> cmdSeq.cmdResponseIn
+patterns:
+  command: cmdDisp
+  event: eventLogger
+  telemetry: tlmStore
+  time: timeSource
+"""
+
+
+def ref_deployment(tmp_path: Path, clock: VirtualClock | None = None, **extra: Any) -> Deployment:
+    overrides = {"prmDb": {"path": str(tmp_path / "params.dat")}, **extra}
+    return Deployment(
+        load_topology(REF), clock=clock or VirtualClock(), overrides=overrides
+    )
+
+
+def sequencer_topology(tmp_path: Path) -> Path:
+    path = tmp_path / "seqref.yaml"
+    path.write_text(SEQUENCER_TOPOLOGY)
+    return path
