@@ -23,11 +23,25 @@ import asyncio
 from collections.abc import Awaitable
 from typing import Any, ClassVar
 
+from components.mission.ports import (
+    ACT_START,
+    ACT_STARTED,
+    ACT_STOP,
+    ACT_STOPPED,
+    Act,
+    Move,
+    Signal,
+)
 from fprimepy import PassiveComponent, Severity, String, event, guarded_input
 
-from components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED, Act, Move, Signal
-
-__all__ = ("Action", "InterruptibleAction", "MoveAction", "StartAction", "SyncAction", "UninterruptibleAction")
+__all__ = (
+    "Action",
+    "InterruptibleAction",
+    "MoveAction",
+    "StartAction",
+    "SyncAction",
+    "UninterruptibleAction",
+)
 
 
 class _Body:
@@ -48,7 +62,15 @@ class Action(PassiveComponent):
     asynchronous: ClassVar[bool] = True
     interruptible: ClassVar[bool] = True
 
-    def __init__(self, name: str, *, mission: str = "", action: str = "", duration: float = 0.0, **kwargs: Any) -> None:
+    def __init__(
+        self,
+        name: str,
+        *,
+        mission: str = "",
+        action: str = "",
+        duration: float = 0.0,
+        **kwargs: Any,
+    ) -> None:
         super().__init__(name, **kwargs)
         self.mission = mission or name
         self.action = action or name
@@ -100,7 +122,11 @@ class Action(PassiveComponent):
             body.stopped = True
             return True
         if flag == ACT_STOPPED:
-            return not body.launched or body.finished or (body.stopped and (body.task is None or body.task.done()))
+            return (
+                not body.launched
+                or body.finished
+                or (body.stopped and (body.task is None or body.task.done()))
+            )
         raise ValueError(f"{self.name}: Act flag must be 0..3, not {flag}")
 
     def _start(self) -> bool:

@@ -6,6 +6,16 @@ import enum
 from collections.abc import Sequence
 from typing import Any
 
+from components.mission.ports import (
+    CTRL_PAUSE,
+    CTRL_RESET,
+    CTRL_START,
+    Callback,
+    EnvSet,
+    ExeCtrl,
+    SimControl,
+    Wake,
+)
 from fprimepy import (
     F32,
     U32,
@@ -21,8 +31,6 @@ from fprimepy import (
     output,
     parameter,
 )
-
-from components.mission.ports import CTRL_PAUSE, CTRL_RESET, CTRL_START, Callback, EnvSet, ExeCtrl, SimControl, Wake
 
 __all__ = ("Controller", "EnvManager", "SimManager", "sensor_enum")
 

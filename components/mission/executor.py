@@ -22,22 +22,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from fprimepy import (
-    U32,
-    ActiveComponent,
-    CmdResponse,
-    CommandError,
-    Severity,
-    String,
-    async_input,
-    command,
-    event,
-    output,
-    telemetry,
-)
-from fprimepy.logic import Automaton, Formula
-from fprimepy.logic.formula import evaluate
-
 from components.mission import strategy as strat
 from components.mission.ports import (
     ACT_START,
@@ -55,6 +39,21 @@ from components.mission.ports import (
     Signal,
     Wake,
 )
+from fprimepy import (
+    U32,
+    ActiveComponent,
+    CmdResponse,
+    CommandError,
+    Severity,
+    String,
+    async_input,
+    command,
+    event,
+    output,
+    telemetry,
+)
+from fprimepy.logic import Automaton, Formula
+from fprimepy.logic.formula import evaluate
 
 __all__ = ("Assumption", "Executor", "Policy", "SignalRule")
 
@@ -355,8 +354,16 @@ class Executor(ActiveComponent):
     def _signal_finished(self, action: str) -> None:
         assert self.aut is not None
         for rule in self.signals:
-            if rule.on == "finished" and rule.proposition == action and self.signalOut.is_connected(rule.index):
-                region = (self.aut.region(self.current) or "") if rule.with_region and self.current is not None else ""
+            if (
+                rule.on == "finished"
+                and rule.proposition == action
+                and self.signalOut.is_connected(rule.index)
+            ):
+                region = (
+                    (self.aut.region(self.current) or "")
+                    if rule.with_region and self.current is not None
+                    else ""
+                )
                 self.signalOut[rule.index](rule.name, rule.value, region)
                 self.SIGNAL_SENT(self.mission, rule.name, int(rule.value), region)
 
@@ -368,7 +375,9 @@ class Executor(ActiveComponent):
             return  # reported already; planning is retried on every wake-up
         self._violation = situation
         broken = self.broken_assumption()
-        self.ASSUMPTION_VIOLATED(self.mission, self.current, self._sensor_text(self.sensed), broken, self.policy)
+        self.ASSUMPTION_VIOLATED(
+            self.mission, self.current, self._sensor_text(self.sensed), broken, self.policy
+        )
         if self.policy == "stop":
             self._stop_all()
             self.running = False
@@ -418,7 +427,9 @@ class Executor(ActiveComponent):
             if dict(s.inputs) == dict(state.inputs) and dict(s.outputs) == dict(state.outputs)
         ]
         if not same:
-            self.STRATEGY_REFUSED(self.mission, path, f"no state matches the current state #{self.current}")
+            self.STRATEGY_REFUSED(
+                self.mission, path, f"no state matches the current state #{self.current}"
+            )
             raise CommandError(CmdResponse.EXECUTION_ERROR, "current state not in the new strategy")
         self.aut = new
         self._commit(same[0])
@@ -433,7 +444,9 @@ class Executor(ActiveComponent):
         s = self.aut.states[state]
 
         def flags(names: Sequence[str]) -> str:
-            return " ".join(f"{n}[{int(s.value(n))}]" for n in names if n in s.inputs or n in s.outputs)
+            return " ".join(
+                f"{n}[{int(s.value(n))}]" for n in names if n in s.inputs or n in s.outputs
+            )
 
         region = self.aut.region(state)
         where = ""
@@ -449,7 +462,11 @@ class Executor(ActiveComponent):
     def _sensor_text(sensed: Mapping[str, bool]) -> str:
         return " ".join(f"{k}[{int(v)}]" for k, v in sensed.items())
 
-    @event(Severity.ACTIVITY_HI, "[{}] Strategy initializes successfully. Specification is located at: [{}]", id=0)
+    @event(
+        Severity.ACTIVITY_HI,
+        "[{}] Strategy initializes successfully. Specification is located at: [{}]",
+        id=0,
+    )
     def INIT_SUCC(self, mission: String[40], spec: String[200]) -> None: ...
 
     @event(Severity.ACTIVITY_HI, "[{}] State #{} === {}.", id=1)
@@ -469,11 +486,16 @@ class Executor(ActiveComponent):
 
     @event(
         Severity.WARNING_HI,
-        "[{}] No successor of state #{} matches {}: the environment broke \"{}\"; policy: {}",
+        '[{}] No successor of state #{} matches {}: the environment broke "{}"; policy: {}',
         id=6,
     )
     def ASSUMPTION_VIOLATED(
-        self, mission: String[40], state: U32, sensed: String[200], assumption: String[200], policy: String[10]
+        self,
+        mission: String[40],
+        state: U32,
+        sensed: String[200],
+        assumption: String[200],
+        policy: String[10],
     ) -> None: ...
 
     @event(Severity.WARNING_HI, "[{}] No initial state matches {}; unable to execute", id=7)
@@ -483,7 +505,11 @@ class Executor(ActiveComponent):
     def STRATEGY_LOADED(self, mission: String[40], path: String[200], state: U32) -> None: ...
 
     @event(Severity.ACTIVITY_HI, "[{}] Signal {} = {} sent (region {})", id=10)
-    def SIGNAL_SENT(self, mission: String[40], name: String[40], value: U32, region: String[40]) -> None: ...
+    def SIGNAL_SENT(
+        self, mission: String[40], name: String[40], value: U32, region: String[40]
+    ) -> None: ...
 
     @event(Severity.WARNING_HI, "[{}] Strategy {} refused: {}", id=9)
-    def STRATEGY_REFUSED(self, mission: String[40], path: String[200], reason: String[200]) -> None: ...
+    def STRATEGY_REFUSED(
+        self, mission: String[40], path: String[200], reason: String[200]
+    ) -> None: ...

@@ -1,4 +1,4 @@
-"""The ports of the mission control system (thesis §3.3–3.4), declared once."""
+"""The ports of the mission control system (thesis §3.3-3.4), declared once."""
 
 from __future__ import annotations
 
@@ -17,8 +17,8 @@ __all__ = (
     "EnvSet",
     "ExeCtrl",
     "Move",
-    "SimControl",
     "Signal",
+    "SimControl",
     "Wake",
 )
 

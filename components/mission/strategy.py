@@ -15,11 +15,22 @@ from dataclasses import dataclass
 
 from fprimepy.logic import Automaton, AutState
 
-__all__ = ("Transition", "closest_state", "initial_state", "matching_successors", "next_state", "transition_actions")
+__all__ = (
+    "Transition",
+    "closest_state",
+    "initial_state",
+    "matching_successors",
+    "next_state",
+    "transition_actions",
+)
 
 
 def _matches(state: AutState, sensors: Mapping[str, bool]) -> bool:
-    return all(state.inputs.get(name, False) == value for name, value in sensors.items() if name in state.inputs)
+    return all(
+        state.inputs.get(name, False) == value
+        for name, value in sensors.items()
+        if name in state.inputs
+    )
 
 
 def matching_successors(aut: Automaton, current: int, sensors: Mapping[str, bool]) -> list[int]:
@@ -40,11 +51,15 @@ def next_state(
     return min(moving) if moving else min(candidates)
 
 
-def initial_state(aut: Automaton, sensors: Mapping[str, bool], region: str | None = None) -> int | None:
+def initial_state(
+    aut: Automaton, sensors: Mapping[str, bool], region: str | None = None
+) -> int | None:
     """The lowest-numbered initial state matching the sensed values (and the robot's region, if known)."""
     pool = aut.initial or tuple(aut.states)
     for sid in sorted(pool):
-        if _matches(aut.states[sid], sensors) and (region is None or aut.region(sid) in (None, region)):
+        if _matches(aut.states[sid], sensors) and (
+            region is None or aut.region(sid) in (None, region)
+        ):
             return sid
     return None
 
@@ -70,7 +85,9 @@ class Transition:
     region: str | None
 
 
-def transition_actions(aut: Automaton, current: int, nxt: int, actions: Sequence[str]) -> Transition:
+def transition_actions(
+    aut: Automaton, current: int, nxt: int, actions: Sequence[str]
+) -> Transition:
     """Algorithm 3-2: an action true in ``nxt`` and not in ``current`` starts; the reverse stops."""
     cur, new = aut.states[current], aut.states[nxt]
     start = tuple(a for a in actions if new.outputs.get(a, False) and not cur.outputs.get(a, False))

@@ -29,7 +29,7 @@ def _dict(args: argparse.Namespace) -> int:
     dictionary = Dictionary.from_topology(load_topology(args.topology))
     output = args.output or f"{dictionary.name}TopologyDictionary.json"
     dictionary.write(output)
-    Console(highlight=False).print(
+    Console(highlight=False, soft_wrap=True).print(
         f"wrote {output}: {len(dictionary.commands)} commands, {len(dictionary.events)} events, "
         f"{len(dictionary.channels)} channels, {len(dictionary.params)} parameters"
     )

@@ -9,13 +9,27 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("generate", help="generate a runnable deployment from a mission specification")
-    p.add_argument("spec", nargs="?", help="mission project (.yaml), LTLMoP .spec, or a team file of several robots (not needed with --mode clean)")
+    p = sub.add_parser(
+        "generate", help="generate a runnable deployment from a mission specification"
+    )
+    p.add_argument(
+        "spec",
+        nargs="?",
+        help="mission project (.yaml), LTLMoP .spec, or a team file of several robots (not needed with --mode clean)",
+    )
     p.add_argument("--deployment", "-d", required=True, metavar="DIR", help="the deployment folder")
     p.add_argument("--mode", choices=("overwrite", "append", "clean"), default="overwrite")
     p.add_argument("--title", help="the mission's name in the log (default: from the project name)")
-    p.add_argument("--autostart", type=float, default=None, metavar="SECONDS", help="start the robots this long after the deployment starts")
-    p.add_argument("--no-verify", action="store_true", help="do not verify the synthesized strategy")
+    p.add_argument(
+        "--autostart",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="start the robots this long after the deployment starts",
+    )
+    p.add_argument(
+        "--no-verify", action="store_true", help="do not verify the synthesized strategy"
+    )
     p.set_defaults(func=_generate)
 
 
@@ -30,14 +44,20 @@ def _generate(args: argparse.Namespace) -> int:
     folder = Path(args.deployment)
     if args.mode == "clean":
         result = clean(folder)
-        console.print(f"removed {len(result.removed)} generated file(s); kept user code: {', '.join(result.kept) or 'none'}")
+        console.print(
+            f"removed {len(result.removed)} generated file(s); kept user code: {', '.join(result.kept) or 'none'}"
+        )
         return 0
     if args.spec is None:
         raise InputError("generate: a specification is needed (except with --mode clean)")
     if is_team_file(Path(args.spec)):
         try:
             results = generate_team(
-                Path(args.spec), folder, autostart=args.autostart, verify=not args.no_verify, log=console.print
+                Path(args.spec),
+                folder,
+                autostart=args.autostart,
+                verify=not args.no_verify,
+                log=console.print,
             )
         except UnrealizableSpec as exc:
             Console(stderr=True, highlight=False).print(f"error: {exc}")

@@ -4,4 +4,16 @@ from fprimepy.codegen.generate import GenerationResult, Mode, UnrealizableSpec, 
 from fprimepy.codegen.manifest import MANIFEST, Manifest, MissionEntry
 from fprimepy.codegen.team import generate_team, is_team_file, load_team
 
-__all__ = ("MANIFEST", "GenerationResult", "Manifest", "MissionEntry", "Mode", "UnrealizableSpec", "clean", "generate", "generate_team", "is_team_file", "load_team")
+__all__ = (
+    "MANIFEST",
+    "GenerationResult",
+    "Manifest",
+    "MissionEntry",
+    "Mode",
+    "UnrealizableSpec",
+    "clean",
+    "generate",
+    "generate_team",
+    "is_team_file",
+    "load_team",
+)

@@ -34,9 +34,10 @@ from fprimepy.errors import InputError, Location
 from fprimepy.logic import Automaton
 from fprimepy.logic.serial import formula_to_data
 
-__all__ = ("GenerationResult", "Mode", "UnrealizableSpec", "generate", "clean")
+__all__ = ("GenerationResult", "Mode", "UnrealizableSpec", "clean", "generate", "write_shared")
 
 Mode = Literal["overwrite", "append", "clean"]
+Semantics = Literal["standard", "robotics"]
 
 
 class UnrealizableSpec(InputError):
@@ -61,7 +62,9 @@ class GenerationResult:
 def _identifier(name: str, where: str) -> str:
     ident = name.strip().replace("-", "_").replace(" ", "_").lower()
     if not ident.isidentifier():
-        raise InputError(f"mission name {name!r} is not usable as a Python package name", Location(where))
+        raise InputError(
+            f"mission name {name!r} is not usable as a Python package name", Location(where)
+        )
     return ident
 
 
@@ -88,23 +91,31 @@ def check_folder(folder: Path) -> Manifest | None:
     return manifest
 
 
-def _strategy(compiled: Any, config: Path, spec_path: Path, semantics: str, verify: bool) -> tuple[Automaton, bool]:
+def _strategy(
+    compiled: Any, config: Path, spec_path: Path, semantics: Semantics, verify: bool
+) -> tuple[Automaton, bool]:
     from fprimepy.synth import solve
     from fprimepy.synth.formats import read_automaton
 
     aut_path = config / "strategy.json"
-    sources = [p for p in (spec_path, compiled.project.spec_path, compiled.project.map_path) if p is not None]
+    sources = [
+        p
+        for p in (spec_path, compiled.project.spec_path, compiled.project.map_path)
+        if p is not None
+    ]
     newest = max((Path(p).stat().st_mtime for p in sources if Path(p).exists()), default=0.0)
     if aut_path.exists() and aut_path.stat().st_mtime > newest:
         game = compiled.game
         aut = read_automaton(aut_path, env_vars=game.env_vars, sys_vars=game.sys_vars)
         return _with_encoding(aut, game.region_encoding), True
-    solution = solve(compiled.game, semantics=semantics)  # type: ignore[arg-type]
+    solution = solve(compiled.game, semantics=semantics)
     if not solution.realizable:
         from fprimepy.synth.diagnosis import diagnose
 
         diagnosis = diagnose(compiled.game, semantics=semantics)
-        raise UnrealizableSpec(f"{spec_path}: the specification has no strategy; nothing was generated", diagnosis)
+        raise UnrealizableSpec(
+            f"{spec_path}: the specification has no strategy; nothing was generated", diagnosis
+        )
     aut = solution.strategy()
     if verify:
         from fprimepy.verify import verify as check
@@ -121,7 +132,9 @@ def _with_encoding(aut: Automaton, encoding: Any) -> Automaton:
     return Automaton(aut.env_vars, aut.sys_vars, aut.states, aut.initial, encoding, aut.meta)
 
 
-def _mission_files(compiled: Any, aut: Automaton, m: MissionModel, spec_path: Path) -> dict[str, str]:
+def _mission_files(
+    compiled: Any, aut: Automaton, m: MissionModel, spec_path: Path
+) -> dict[str, str]:
     from fprimepy.synth.formats import to_aut_text, to_json
 
     project = compiled.project
@@ -134,7 +147,10 @@ def _mission_files(compiled: Any, aut: Automaton, m: MissionModel, spec_path: Pa
             for piece in pieces:
                 region_names.setdefault(piece, []).append(region)
     assumptions = [
-        {"text": f"line {c.origin.line}: {c.origin.text}" if c.origin.line else c.origin.text, "formula": formula_to_data(c.formula)}
+        {
+            "text": f"line {c.origin.line}: {c.origin.text}" if c.origin.line else c.origin.text,
+            "formula": formula_to_data(c.formula),
+        }
         for c in game.env_safety
         if c.origin.kind == "sentence"
     ]
@@ -166,7 +182,9 @@ def _mission_files(compiled: Any, aut: Automaton, m: MissionModel, spec_path: Pa
     if compiled.decomposition is not None:
         from fprimepy.maps.export import decomposition_to_dict
 
-        files[f"{m.name}/config/decomposition.json"] = json.dumps(decomposition_to_dict(compiled.decomposition), indent=1) + "\n"
+        files[f"{m.name}/config/decomposition.json"] = (
+            json.dumps(decomposition_to_dict(compiled.decomposition), indent=1) + "\n"
+        )
     return files
 
 
@@ -196,7 +214,8 @@ def generate(
     name = _identifier(project.name, str(spec))
     if mode == "append" and manifest.mission(name) is not None:
         raise InputError(
-            f"mission {name!r} is already in {folder}; rename the mission or use --mode overwrite", Location(str(spec))
+            f"mission {name!r} is already in {folder}; rename the mission or use --mode overwrite",
+            Location(str(spec)),
         )
     if mode == "overwrite":
         old_missions = [m for m in manifest.missions if m.name != name]
@@ -205,14 +224,25 @@ def generate(
         old_missions = []
         keep = list(manifest.missions)
     index = len(keep)
-    m = MissionModel(name, title or _title(project.name), tuple((a.name, a.kind) for a in project.actions), tuple(project.sensors), index)
+    m = MissionModel(
+        name,
+        title or _title(project.name),
+        tuple((a.name, a.kind) for a in project.actions),
+        tuple(project.sensors),
+        index,
+    )
     semantics = project.options.semantics
     aut, reused = _strategy(compiled, folder / name / "config", spec, semantics, verify)
-    log(f"strategy: {len(aut)} states" + (" (reused: newer than the specification)" if reused else ""))
+    log(
+        f"strategy: {len(aut)} states"
+        + (" (reused: newer than the specification)" if reused else "")
+    )
     files = _mission_files(compiled, aut, m, spec)
     user = {f"{name}/actions/{a}.py": action_module(m, a, kind) for a, kind in m.actions}
 
-    entry = MissionEntry(name, m.title, str(spec), sorted(files), sorted(user), list(project.sensors))
+    entry = MissionEntry(
+        name, m.title, str(spec), sorted(files), sorted(user), list(project.sensors)
+    )
     new = Manifest([*keep, entry], [], [] if mode == "overwrite" else manifest.links, autostart)
     result = GenerationResult(folder, name, reused_strategy=reused, states=len(aut))
     # --- nothing has been written so far; now write everything
@@ -239,7 +269,9 @@ def write_shared(folder: Path, manifest: Manifest) -> list[str]:
     ]
     sensors = list(dict.fromkeys(s for e in manifest.missions for s in e.sensors))
     shared = {
-        "topology.yaml": topology_yaml("Mission", models, autostart=manifest.autostart, links=manifest.links),
+        "topology.yaml": topology_yaml(
+            "Mission", models, autostart=manifest.autostart, links=manifest.links
+        ),
         "global_control.py": global_control_module(sensors),
     }
     for rel, text in shared.items():
@@ -268,13 +300,17 @@ def _apply_links(folder: Path, manifest: Manifest) -> None:
             if link["from_mission"] == entry.title
         ]
         config["signal_sensors"] = {
-            link["sensor"]: link["sensor"] for link in manifest.links if link["to_mission"] == entry.title
+            link["sensor"]: link["sensor"]
+            for link in manifest.links
+            if link["to_mission"] == entry.title
         }
         _write(path, json.dumps(config, indent=2) + "\n")
 
 
 def _actions_of(folder: Path, entry: MissionEntry) -> tuple[tuple[str, str], ...]:
-    config = json.loads((folder / entry.name / "config" / "mission.json").read_text(encoding="utf-8"))
+    config = json.loads(
+        (folder / entry.name / "config" / "mission.json").read_text(encoding="utf-8")
+    )
     return tuple((a, config["kinds"][a]) for a in config["actions"])
 
 
@@ -282,7 +318,9 @@ def clean(folder: Path) -> GenerationResult:
     """Remove every file the generator made; user code (actions) and other files stay."""
     manifest = check_folder(folder)
     if manifest is None:
-        raise InputError(f"{folder} is not a fprimepy deployment (no {MANIFEST})", Location(str(folder)))
+        raise InputError(
+            f"{folder} is not a fprimepy deployment (no {MANIFEST})", Location(str(folder))
+        )
     result = GenerationResult(folder, "")
     for mission in manifest.missions:
         result.removed += _remove(folder, mission.generated)
@@ -307,7 +345,12 @@ def _remove(folder: Path, files: list[str]) -> list[str]:
             removed.append(rel)
     for rel in sorted({str(Path(r).parent) for r in files}, key=len, reverse=True):
         d = folder / rel
-        while d != folder and d.exists() and d.is_dir() and not any(p for p in d.iterdir() if p.name != "__pycache__"):
+        while (
+            d != folder
+            and d.exists()
+            and d.is_dir()
+            and not any(p for p in d.iterdir() if p.name != "__pycache__")
+        ):
             shutil.rmtree(d)
             d = d.parent
     return removed

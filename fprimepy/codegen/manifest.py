@@ -53,7 +53,10 @@ class Manifest:
             data = yaml.safe_load(path.read_text(encoding="utf-8"))
             missions = [MissionEntry(**m) for m in data.get("missions", [])]
             return Manifest(
-                missions, list(data.get("shared", [])), list(data.get("links", [])), data.get("autostart")
+                missions,
+                list(data.get("shared", [])),
+                list(data.get("links", [])),
+                data.get("autostart"),
             )
         except (yaml.YAMLError, TypeError, AttributeError) as exc:
             raise InputError(f"damaged deployment manifest: {exc}", Location(str(path))) from None

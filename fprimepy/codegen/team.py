@@ -63,7 +63,10 @@ def load_team(path: Path) -> tuple[list[TeamMission], list[dict[str, Any]], Any]
     missions = []
     for i, m in enumerate(missions_raw):
         if not isinstance(m, dict) or "spec" not in m:
-            raise InputError("each mission needs a 'spec' (its project file)", location_of(source, raw, ("missions", i)))
+            raise InputError(
+                "each mission needs a 'spec' (its project file)",
+                location_of(source, raw, ("missions", i)),
+            )
         missions.append(TeamMission((path.parent / str(m["spec"])).resolve(), m.get("title")))
     links = raw.get("links", []) or []
     if not isinstance(links, list):
@@ -84,7 +87,12 @@ def _hint(name: str, known: list[str]) -> str:
 
 
 def generate_team(
-    path: Path, folder: Path, *, autostart: float | None = None, verify: bool = True, log: Callable[[str], None] = lambda _: None
+    path: Path,
+    folder: Path,
+    *,
+    autostart: float | None = None,
+    verify: bool = True,
+    log: Callable[[str], None] = lambda _: None,
 ) -> list[GenerationResult]:
     """Generate every mission of a team file into ``folder`` and connect them as its links say.
 
@@ -98,10 +106,15 @@ def generate_team(
     projects = [load_project(m.spec) for m in missions]
     results = []
     titles: dict[str, Any] = {}
-    for i, (mission, project) in enumerate(zip(missions, projects, strict=True)):
+    for i, mission in enumerate(missions):
         result = generate(
-            mission.spec, folder, mode="overwrite" if i == 0 else "append", title=mission.title,
-            autostart=autostart, verify=verify, log=log,
+            mission.spec,
+            folder,
+            mode="overwrite" if i == 0 else "append",
+            title=mission.title,
+            autostart=autostart,
+            verify=verify,
+            log=log,
         )
         results.append(result)
     manifest = Manifest.read(folder)
@@ -121,9 +134,13 @@ def generate_team(
                 raise InputError(f"unknown robot {robot!r}{_hint(robot, list(titles))}", where)
         outputs = [*titles[a].action_names, *titles[a].customs]
         if prop not in outputs:
-            raise InputError(f"{a} has no action or custom proposition {prop!r}{_hint(prop, outputs)}", where)
+            raise InputError(
+                f"{a} has no action or custom proposition {prop!r}{_hint(prop, outputs)}", where
+            )
         if sensor not in titles[b].sensors:
-            raise InputError(f"{b} has no sensor {sensor!r}{_hint(sensor, list(titles[b].sensors))}", where)
+            raise InputError(
+                f"{b} has no sensor {sensor!r}{_hint(sensor, list(titles[b].sensors))}", where
+            )
         unknown = [str(k) for k in link if k not in ("from", "to", "when", "value", "set")]
         if unknown:
             hint = " ('on' is read by YAML as true: write 'when')" if "True" in unknown else ""
@@ -132,18 +149,31 @@ def generate_team(
         if on not in ("change", "finished"):
             raise InputError(f"'when' must be 'change' or 'finished', not {on!r}", where)
         if on == "finished" and prop not in titles[a].action_names:
-            raise InputError(f"'when: finished' needs an action, and {prop!r} is a custom proposition", where)
+            raise InputError(
+                f"'when: finished' needs an action, and {prop!r} is a custom proposition", where
+            )
         value = link.get("value")
         if value not in (None, "region"):
-            raise InputError(f"'value' can only be 'region' (a wake-up carrying the robot's region), not {value!r}", where)
+            raise InputError(
+                f"'value' can only be 'region' (a wake-up carrying the robot's region), not {value!r}",
+                where,
+            )
         index = sent.get(a, 0)
         if index >= MAX_SIGNALS:
             raise InputError(f"{a} sends more than {MAX_SIGNALS} signals", where)
         sent[a] = index + 1
-        checked.append({
-            "from_mission": a, "proposition": prop, "to_mission": b, "sensor": sensor, "index": index,
-            "with_region": value == "region", "on": on, "value": bool(link.get("set", True)),
-        })
+        checked.append(
+            {
+                "from_mission": a,
+                "proposition": prop,
+                "to_mission": b,
+                "sensor": sensor,
+                "index": index,
+                "with_region": value == "region",
+                "on": on,
+                "value": bool(link.get("set", True)),
+            }
+        )
     manifest.links = checked
     write_shared(folder, manifest)
     log(f"team {raw.get('name', path.stem)}: {len(missions)} robots, {len(checked)} link(s)")

@@ -1,7 +1,8 @@
 """Formulas for people: region codes written back as piece and region names.
 
 ``(!bit0 & bit1 & !bit2 & bit3)`` is piece ``p6``; a disjunction of pieces that is exactly one
-region's pieces is that region: ``(p5 | p6)`` -> ``left``. Used by ``fprimepy spec check --ltl``.
+region's pieces is that region: ``(p5 | p6)`` -> ``left``; "every bit keeps its value" is
+LTLMoP's ``STAY_THERE``. Used by ``fprimepy spec check --ltl``.
 """
 
 from __future__ import annotations
@@ -28,9 +29,7 @@ def readable(f: Formula, regions: Regions | None) -> Formula:
     if regions is None or regions.encoding.scheme != "binary" or not regions.encoding.bits:
         return f
     bits = set(regions.encoding.bits)
-    codes = {
-        frozenset(regions.encoding.valuation_of(p).items()): p for p in regions.pieces
-    }
+    codes = {frozenset(regions.encoding.valuation_of(p).items()): p for p in regions.pieces}
     by_pieces = {frozenset(v): r for r, v in regions.mapping.items() if v}
 
     def piece(g: Formula) -> tuple[str, bool] | None:
@@ -50,10 +49,15 @@ def readable(f: Formula, regions: Regions | None) -> Formula:
     def atom(name: str, primed: bool) -> Formula:
         return Next(Var(name)) if primed else Var(name)
 
+    stay = regions.stay()
+
     def go(g: Formula) -> Formula:
+        if g == stay:
+            return Var("STAY_THERE")
         found = piece(g)
         if found is not None:
-            return atom(*found)
+            name, primed = found
+            return atom(by_pieces.get(frozenset({name}), name), primed)
         match g:
             case Or(args):
                 parts = [piece(a) for a in args]

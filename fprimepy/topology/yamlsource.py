@@ -84,14 +84,22 @@ def load_yaml(path: Path | str, text: str | None = None) -> Any:
         loader.dispose()
 
 
+def _step(node: Any, key: int | str) -> tuple[tuple[int, int], Any] | None:
+    """The position of ``node[key]`` and the value there, if ``node`` is from YAML and has it."""
+    if isinstance(node, LineDict) and isinstance(key, str) and key in node:
+        return node.lines[key], node[key]
+    if isinstance(node, LineList) and isinstance(key, int) and 0 <= key < len(node):
+        return node.lines[key], node[key]
+    return None
+
+
 def location_of(source: str, data: Any, path: tuple[int | str, ...]) -> Location:
     """The location of the value at ``path`` (keys and indices) inside ``data``, as near as known."""
     line, col = getattr(data, "line", None), getattr(data, "col", None)
     node = data
     for key in path:
-        if (isinstance(node, LineDict) and isinstance(key, str) and key in node) or (isinstance(node, LineList) and isinstance(key, int) and 0 <= key < len(node)):
-            line, col = node.lines[key]
-            node = node[key]
-        else:
+        step = _step(node, key)
+        if step is None:
             break
+        (line, col), node = step
     return Location(source, line, col)

@@ -28,7 +28,11 @@ def rescap_deployment(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def run_with(folder: Path) -> Deployment:
-    for name in [m for m in sys.modules if m == "global_control" or m.startswith("rescap") or m.startswith("rescar")]:
+    for name in [
+        m
+        for m in sys.modules
+        if m == "global_control" or m.startswith("rescap") or m.startswith("rescar")
+    ]:
         del sys.modules[name]
     return Deployment(load_topology(folder / "topology.yaml"), clock=VirtualClock(autojump=True))
 
@@ -37,10 +41,19 @@ def states(seen: list[EventRecord]) -> list[str]:
     return [e.text for e in seen if e.name == "SHOW_TRANSITION"]
 
 
-def test_generated_deployment_has_the_thesis_instances_and_connections(rescap_deployment: Path) -> None:
+def test_generated_deployment_has_the_thesis_instances_and_connections(
+    rescap_deployment: Path,
+) -> None:
     topology = load_topology(rescap_deployment / "topology.yaml")
     names = set(topology.spec.instances)
-    assert {"simManager", "envManager", "resCapController", "resCapExecutor", "resCapStart", "resCapMove"} <= names
+    assert {
+        "simManager",
+        "envManager",
+        "resCapController",
+        "resCapExecutor",
+        "resCapStart",
+        "resCapMove",
+    } <= names
     assert {"resCap_attack", "resCap_attack_over", "resCap_take_photo"} <= names
     direct = {str(c) for c in topology.connections if c.origin == "direct"}
     assert "envManager.envSetOut[0] -> resCapExecutor.envSetIn[0]" in direct
@@ -49,7 +62,9 @@ def test_generated_deployment_has_the_thesis_instances_and_connections(rescap_de
     assert "resCapExecutor.actOut[0] -> resCap_attack.actIn[0]" in direct
 
 
-async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(rescap_deployment: Path) -> None:
+async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(
+    rescap_deployment: Path,
+) -> None:
     dep = run_with(rescap_deployment)
     seen: list[EventRecord] = []
     dep.on_event(seen.append)
@@ -68,7 +83,9 @@ async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(r
     assert "ENV_UPDATE" in names
 
 
-async def test_rescap_takes_a_photo_and_stays_while_a_casualty_is_sensed(rescap_deployment: Path) -> None:
+async def test_rescap_takes_a_photo_and_stays_while_a_casualty_is_sensed(
+    rescap_deployment: Path,
+) -> None:
     dep = run_with(rescap_deployment)
     seen: list[EventRecord] = []
     dep.on_event(seen.append)
@@ -94,7 +111,9 @@ def test_append_adds_a_robot_and_leaves_the_first_alone(tmp_path: Path) -> None:
     assert user_file.read_text().endswith("# my change\n")
     topology = load_topology(folder / "topology.yaml")
     assert {"resCapExecutor", "resCarExecutor"} <= set(topology.spec.instances)
-    assert "simManager.simControlOut[1] -> resCarController.simControlIn[0]" in {str(c) for c in topology.connections}
+    assert "simManager.simControlOut[1] -> resCarController.simControlIn[0]" in {
+        str(c) for c in topology.connections
+    }
 
 
 def test_append_refuses_a_mission_name_that_collides(tmp_path: Path) -> None:
@@ -111,7 +130,12 @@ def test_clean_removes_generated_files_and_keeps_user_code(tmp_path: Path) -> No
     result = clean(folder)
     assert "topology.yaml" in result.removed and MANIFEST in result.removed
     left = sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
-    assert left == ["notes.txt", "rescap/actions/attack.py", "rescap/actions/attack_over.py", "rescap/actions/take_photo.py"]
+    assert left == [
+        "notes.txt",
+        "rescap/actions/attack.py",
+        "rescap/actions/attack_over.py",
+        "rescap/actions/take_photo.py",
+    ]
 
 
 def test_generate_refuses_a_folder_that_is_not_a_deployment(tmp_path: Path) -> None:
@@ -181,6 +205,8 @@ def test_team_link_to_an_unknown_sensor_names_the_line(tmp_path: Path) -> None:
         .replace("../rescar/", f"{RESCAR.parent}/")
         .replace("ResCar.find_casualty", "ResCar.find_casualties")
     )
-    with pytest.raises(InputError, match=r"ResCar has no sensor 'find_casualties'; did you mean 'find_casualty'\?") as info:
+    with pytest.raises(
+        InputError, match=r"ResCar has no sensor 'find_casualties'; did you mean 'find_casualty'\?"
+    ) as info:
         generate_team(team, tmp_path / "dep")
     assert info.value.location is not None and info.value.location.line == 10

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from fprimepy.logic import Automaton, AutState, RegionEncoding
-
 from components.mission import InterruptibleAction, SyncAction
+from fprimepy.logic import Automaton, AutState, RegionEncoding
 
 
 class Alarm(InterruptibleAction):
@@ -34,7 +33,9 @@ class Photo(SyncAction):
 ENC = RegionEncoding(regions=("r1", "r2"), bits=("bit0",))
 
 
-def state(sid: int, enemy: bool, region: str, alarm: bool, succ: tuple[int, ...], rank: int = 0) -> AutState:
+def state(
+    sid: int, enemy: bool, region: str, alarm: bool, succ: tuple[int, ...], rank: int = 0
+) -> AutState:
     bits = ENC.valuation_of(region)
     return AutState(sid, {"enemy": enemy}, {"alarm": alarm, "photo": False, **bits}, rank, succ)
 

@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
-from fprimepy.testing import ComponentHarness
-
-from components.mission import InterruptibleAction, MoveAction, StartAction, SyncAction, UninterruptibleAction
+from components.mission import (
+    InterruptibleAction,
+    MoveAction,
+    StartAction,
+    SyncAction,
+    UninterruptibleAction,
+)
 from components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED
+from fprimepy.testing import ComponentHarness
 
 
 class Photo(SyncAction):

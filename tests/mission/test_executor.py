@@ -5,30 +5,43 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from components.mission import Assumption
 from fprimepy import CmdResponse, EventRecord
 from fprimepy.logic import Implies, Next, Not, Var
 from fprimepy.topology import Deployment, load_topology
-
-from components.mission import Assumption
 from tests.mission.parts import TOPOLOGY, patrol
 
 
 def deployment(tmp_path: Path, **executor: Any) -> tuple[Deployment, list[EventRecord]]:
     path = tmp_path / "patrol.yaml"
     path.write_text(TOPOLOGY)
-    dep = Deployment(load_topology(path), overrides={"executor": {"automaton": patrol(), **executor}})
+    dep = Deployment(
+        load_topology(path), overrides={"executor": {"automaton": patrol(), **executor}}
+    )
     seen: list[EventRecord] = []
     dep.on_event(seen.append)
     return dep, seen
 
 
 def mission_log(seen: list[EventRecord]) -> list[str]:
-    keep = {"INIT_SUCC", "START_RECV", "STARTFINISHED", "SHOW_TRANSITION", "MOVEFINISHED", "STAYFINISHED",
-            "ENV_UPDATE", "STOP_RECV", "ASSUMPTION_VIOLATED", "ACTIONFINISHED"}
+    keep = {
+        "INIT_SUCC",
+        "START_RECV",
+        "STARTFINISHED",
+        "SHOW_TRANSITION",
+        "MOVEFINISHED",
+        "STAYFINISHED",
+        "ENV_UPDATE",
+        "STOP_RECV",
+        "ASSUMPTION_VIOLATED",
+        "ACTIONFINISHED",
+    }
     return [f"{float(e.time):5.1f} {e.instance}.{e.name}: {e.text}" for e in seen if e.name in keep]
 
 
-async def test_start_takes_off_then_patrols_committing_each_state_on_arrival(tmp_path: Path) -> None:
+async def test_start_takes_off_then_patrols_committing_each_state_on_arrival(
+    tmp_path: Path,
+) -> None:
     dep, seen = deployment(tmp_path)
     async with dep.running():
         assert await dep.command("simManager.START") is CmdResponse.OK
@@ -47,7 +60,9 @@ async def test_start_takes_off_then_patrols_committing_each_state_on_arrival(tmp
     assert dep["tlmStore"].value("executor.CurrentRegion") == "r1"  # type: ignore[attr-defined]
 
 
-async def test_environment_change_is_handled_when_it_arrives_not_at_the_next_wake(tmp_path: Path) -> None:
+async def test_environment_change_is_handled_when_it_arrives_not_at_the_next_wake(
+    tmp_path: Path,
+) -> None:
     dep, seen = deployment(tmp_path)
     async with dep.running():
         await dep.command("simManager.START")
@@ -63,7 +78,9 @@ async def test_environment_change_is_handled_when_it_arrives_not_at_the_next_wak
     assert any("State #2 === @Sensor: enemy[1]; @Action: alarm[1]" in line for line in log)
 
 
-async def test_unmatched_environment_raises_the_violated_assumption_and_holds(tmp_path: Path) -> None:
+async def test_unmatched_environment_raises_the_violated_assumption_and_holds(
+    tmp_path: Path,
+) -> None:
     assumption = Assumption(
         "if you are in r2 then the enemy never comes", Implies(Var("bit0"), Not(Next(Var("enemy"))))
     )
@@ -76,7 +93,7 @@ async def test_unmatched_environment_raises_the_violated_assumption_and_holds(tm
     (violation,) = [e for e in seen if e.name == "ASSUMPTION_VIOLATED"]
     assert violation.severity.name == "WARNING_HI"
     assert violation.text == (
-        '[Patrol] No successor of state #1 matches enemy[1]: the environment broke '
+        "[Patrol] No successor of state #1 matches enemy[1]: the environment broke "
         '"if you are in r2 then the enemy never comes"; policy: hold'
     )
 

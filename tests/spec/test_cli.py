@@ -83,3 +83,30 @@ def test_convert_of_a_bad_spec_writes_nothing(tmp_path: Path) -> None:
 def test_missing_file_is_exit_code_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["spec", "check", str(tmp_path / "nothing.yaml")]) == 2
     assert "no such project file" in capsys.readouterr().err
+
+
+def test_check_ltl_prints_each_sentence_with_its_formulas(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["spec", "check", str(FIREFIGHTING), "--ltl"]) == 0
+    out = capsys.readouterr().out
+    assert "firefighting: sentences and their LTL" in out
+    assert "sys_liveness" in out
+
+
+def test_readable_formulas_name_regions_and_stay() -> None:
+    from fprimepy.spec.json_game import infix
+    from fprimepy.spec.readable import readable
+
+    compiled = compile_path(str(FIREFIGHTING))
+    texts = {
+        info.text: [infix(readable(f, compiled.regions)) for _, f in info.conjuncts]
+        for info in compiled.sentences
+    }
+    assert texts["If you did not activate carrying_item then always not porch"] == [
+        "!carrying_item -> !porch'"
+    ]
+    assert texts["If you are activating pick_up then stay there"] == ["pick_up' -> STAY_THERE"]
+    assert texts[
+        "Do drop if and only if you are in porch and you are activating carrying_item"
+    ] == ["(porch' & carrying_item') <-> drop'"]

@@ -79,13 +79,19 @@ class Caller(PassiveComponent):
 
 
 async def ports_rate(n: int) -> float:
-    producer, consumer = Producer("producer", queue_size=16), Consumer("consumer", queue_size=CAPACITY)
+    producer, consumer = (
+        Producer("producer", queue_size=16),
+        Consumer("consumer", queue_size=CAPACITY),
+    )
     producer.connect_output("out", 0, consumer.input_callable("take"))
     producer.connect_output("again", 0, producer.input_callable("kick"))
     loop = asyncio.get_running_loop()
     consumer.expected, consumer.done = n, loop.create_future()
     ready = [loop.create_future(), loop.create_future()]
-    tasks = [asyncio.create_task(c._run_lifecycle(f)) for c, f in zip((producer, consumer), ready, strict=True)]
+    tasks = [
+        asyncio.create_task(c._run_lifecycle(f))
+        for c, f in zip((producer, consumer), ready, strict=True)
+    ]
     await asyncio.gather(*ready)
     start = time.perf_counter()
     producer.input_callable("kick")(n)
@@ -143,7 +149,7 @@ def sync_overhead(n: int) -> float:
     return ports / calls
 
 
-BIG_COMPONENT = '''
+BIG_COMPONENT = """
 from fprimepy import ActiveComponent, Port, async_input, output
 
 
@@ -157,14 +163,16 @@ class Node(ActiveComponent):
     @async_input(Hop)
     def inp(self, index: int, value: int) -> None:
         pass
-'''
+"""
 
 
 def write_big_topology(folder: Path, instances: int = 1000, fanout: int = 3) -> Path:
     (folder / "bench_nodes.py").write_text(BIG_COMPONENT)
     lines = ["topology: Big", "instances:"]
     for i in range(instances):
-        lines.append(f"  n{i}: {{class: bench_nodes.Node, base_id: {0x1000 + 16 * i}, queue_size: 8}}")
+        lines.append(
+            f"  n{i}: {{class: bench_nodes.Node, base_id: {0x1000 + 16 * i}, queue_size: 8}}"
+        )
     lines.append("connections:")
     for i in range(instances):
         for k in range(fanout):
@@ -181,7 +189,10 @@ async def start_big(path: Path) -> float:
     async with deployment.running():
         elapsed = time.perf_counter() - start
     direct = sum(1 for c in topology.connections if c.origin == "direct")
-    assert len(topology.spec.instances) == 1000 and direct == 3000, (len(topology.spec.instances), direct)
+    assert len(topology.spec.instances) == 1000 and direct == 3000, (
+        len(topology.spec.instances),
+        direct,
+    )
     return elapsed
 
 

@@ -31,7 +31,10 @@ CHANGES = 200
 async def measure(folder: Path) -> list[float]:
     dep = Deployment(
         load_topology(folder / "topology.yaml"),
-        overrides={"resCapStart": {"duration": 0.0}, "resCapMove": {"travel_time": 30.0, "stay_time": 30.0}},
+        overrides={
+            "resCapStart": {"duration": 0.0},
+            "resCapMove": {"travel_time": 30.0, "stay_time": 30.0},
+        },
     )
     executor, env = dep["resCapExecutor"], dep["envManager"]
     pending: dict[str, float] = {}
@@ -49,10 +52,11 @@ async def measure(folder: Path) -> list[float]:
         for i, target in enumerate(executor._targets[port]):
             if target is not None:
                 executor.connect_output(port, i, timed(target))
+    first_state = asyncio.Event()
+    dep.on_event(lambda record: first_state.set() if record.name == "SHOW_TRANSITION" else None)
     async with dep.running():
         await dep.command("simManager.START")
-        while executor.current is None:  # type: ignore[attr-defined]
-            await asyncio.sleep(0.01)
+        await first_state.wait()
         value = False
         for _ in range(CHANGES):
             value = not value
