@@ -17,6 +17,7 @@ instances:
   cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x0100, queue_size: 64}
   eventLogger: {class: components.svc.EventLogger,       base_id: 0x0200, queue_size: 256}
   tlmStore:    {class: components.svc.TelemetryStore,    base_id: 0x0300}
+  prmDb:       {class: components.svc.PrmDb,             base_id: 0x0400}
   timeSource:  {class: components.svc.TimeSource,        base_id: 0x0500}
   cmdSeq:      {class: components.svc.CmdSequencer,      base_id: 0x0600}
   counter:     {class: components.demo.Counter,          base_id: 0x1200}
@@ -27,6 +28,7 @@ patterns:
   command: cmdDisp
   event: eventLogger
   telemetry: tlmStore
+  param: prmDb
   time: timeSource
 """
 
