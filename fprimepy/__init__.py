@@ -45,6 +45,7 @@ from fprimepy.core import (
     telemetry,
 )
 from fprimepy.errors import FprimepyError, InputError, Location, RuntimeFault
+from fprimepy.topology import Deployment, Topology, load_topology
 
 __version__ = "0.1.0"
 
@@ -65,6 +66,7 @@ __all__ = (
     "CommandError",
     "Component",
     "DefinitionError",
+    "Deployment",
     "EventRecord",
     "FprimepyError",
     "InputError",
@@ -80,11 +82,13 @@ __all__ = (
     "String",
     "Time",
     "TlmRecord",
+    "Topology",
     "VirtualClock",
     "async_input",
     "command",
     "event",
     "guarded_input",
+    "load_topology",
     "output",
     "parameter",
     "sync_input",

@@ -50,8 +50,8 @@ def _generate(args: argparse.Namespace) -> int:
         return 0
     if args.spec is None:
         raise InputError("generate: a specification is needed (except with --mode clean)")
-    if is_team_file(Path(args.spec)):
-        try:
+    try:
+        if is_team_file(Path(args.spec)):
             results = generate_team(
                 Path(args.spec),
                 folder,
@@ -59,29 +59,25 @@ def _generate(args: argparse.Namespace) -> int:
                 verify=not args.no_verify,
                 log=console.print,
             )
-        except UnrealizableSpec as exc:
-            Console(stderr=True, highlight=False).print(f"error: {exc}")
-            Console(stderr=True).print(exc.diagnosis)
-            return EXIT_UNREALIZABLE
-        console.print(f"team: {', '.join(r.mission for r in results)} in {folder}")
-        console.print(f"run it: fprimepy run {folder / 'topology.yaml'}")
-        return 0
-    try:
-        result = generate(
-            Path(args.spec),
-            folder,
-            mode=args.mode,
-            title=args.title,
-            autostart=args.autostart,
-            verify=not args.no_verify,
-            log=console.print,
-        )
+        else:
+            results = [
+                generate(
+                    Path(args.spec),
+                    folder,
+                    mode=args.mode,
+                    title=args.title,
+                    autostart=args.autostart,
+                    verify=not args.no_verify,
+                    log=console.print,
+                )
+            ]
     except UnrealizableSpec as exc:
         Console(stderr=True, highlight=False).print(f"error: {exc}")
         Console(stderr=True).print(exc.diagnosis)
         return EXIT_UNREALIZABLE
-    console.print(f"mission {result.mission}: wrote {len(result.written)} file(s) into {folder}")
-    if result.kept:
-        console.print(f"kept user code: {', '.join(result.kept)}")
+    for result in results:
+        console.print(f"mission {result.mission}: wrote {len(result.written)} file(s) into {folder}")
+        if result.kept:
+            console.print(f"kept user code: {', '.join(result.kept)}")
     console.print(f"run it: fprimepy run {folder / 'topology.yaml'}")
     return 0

@@ -9,6 +9,7 @@ channels with ids and update kinds, and parameters with ids, defaults and set/sa
 
 from __future__ import annotations
 
+import inspect
 from typing import Any
 
 from fprimepy.core.fw import Severity
@@ -53,7 +54,7 @@ def text_event_port(model: ComponentModel) -> str:
 
 
 def _doc(text: str) -> str:
-    return text.strip().split("\n\n")[0]
+    return inspect.cleandoc(text).split("\n\n")[0]
 
 
 def _type(annotation_: Any, catalog: PortCatalog, where: str) -> str:

@@ -46,6 +46,7 @@ __all__ = ("ConsoleApp", "ConsoleState", "to_ansi")
 
 HISTORY = 10_000
 TLM_WIDTH = 58
+STATUS_ROWS = 6
 
 
 def to_ansi(renderable: RenderableType, width: int) -> str:
@@ -241,7 +242,7 @@ class ConsoleApp:
         self.tlm_window = Window(FormattedTextControl(self._tlm_text), wrap_lines=False)
         self.status_window = Window(
             FormattedTextControl(lambda: ANSI(to_ansi(self.state.status, self._width()))),
-            height=Dimension(min=1, max=6, preferred=2),
+            height=Dimension.exact(STATUS_ROWS),
             wrap_lines=True,
         )
         self.input = TextArea(
@@ -328,14 +329,14 @@ class ConsoleApp:
 
     # ------------------------------------------------------------------ input
     def _accept(self, buffer: Buffer) -> bool:
-        self.execute(buffer.text)
-        return False
+        # True keeps a refused line in the input, to be corrected
+        return not self.execute(buffer.text)
 
-    def execute(self, line: str) -> None:
-        """Run one console line (a verb or a command)."""
+    def execute(self, line: str) -> bool:
+        """Run one console line (a verb or a command); ``False`` if it was refused."""
         line = line.strip()
         if not line:
-            return
+            return True
         words = line.split()
         verb = words[0]
         if verb in ("quit", "exit"):
@@ -351,12 +352,14 @@ class ConsoleApp:
         elif verb == "seq":
             if len(words) != 3 or words[1] != "run":
                 self.state.explain(line, 1, VERBS["seq"])
-                return
+                return False
             self._spawn(self._run_sequence(words[2]))
         else:
             parsed = self.state.parse(line)
-            if parsed is not None:
-                self._spawn(self._send(*parsed))
+            if parsed is None:
+                return False
+            self._spawn(self._send(*parsed))
+        return True
 
     def _spawn(self, coro: Any) -> None:
         task = asyncio.get_running_loop().create_task(coro)

@@ -7,6 +7,8 @@ LTLMoP's ``STAY_THERE``. Used by ``fprimepy spec check --ltl``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var
 from fprimepy.spec.regions import Regions
 
@@ -49,6 +51,13 @@ def readable(f: Formula, regions: Regions | None) -> Formula:
     def atom(name: str, primed: bool) -> Formula:
         return Next(Var(name)) if primed else Var(name)
 
+    def piece_name(literals: list[Formula]) -> Formula | None:
+        found = piece(And(tuple(literals)))
+        if found is None:
+            return None
+        name, primed = found
+        return atom(by_pieces.get(frozenset({name}), name), primed)
+
     stay = regions.stay()
 
     def go(g: Formula) -> Formula:
@@ -68,7 +77,7 @@ def readable(f: Formula, regions: Regions | None) -> Formula:
                         return atom(by_pieces[names], primes.pop())
                 return Or(tuple(go(a) for a in args))
             case And(args):
-                return And(tuple(go(a) for a in args))
+                return And(tuple(_merge_codes(list(args), bits, go, piece_name)))
             case Not(arg):
                 return Not(go(arg))
             case Next(arg):
@@ -80,3 +89,24 @@ def readable(f: Formula, regions: Regions | None) -> Formula:
         return g
 
     return go(f)
+
+
+def _merge_codes(
+    args: list[Formula],
+    bits: set[str],
+    go: Callable[[Formula], Formula],
+    piece_name: Callable[[list[Formula]], Formula | None],
+) -> list[Formula]:
+    """The conjuncts of a flattened ``And``, a full piece code among them replaced by its name."""
+    for primed in (False, True):
+        indexes = [
+            i
+            for i, a in enumerate(args)
+            if (lit := _literal(a)) is not None and lit[2] == primed and lit[0] in bits
+        ]
+        if indexes:
+            named = piece_name([args[i] for i in indexes])
+            if named is not None:
+                rest = [a for i, a in enumerate(args) if i not in indexes]
+                return [named, *(_merge_codes(rest, bits, go, piece_name) if rest else [])]
+    return [go(a) for a in args]

@@ -13,8 +13,9 @@ every task a component spawns runs in it, so nothing is orphaned and an exceptio
 from __future__ import annotations
 
 import asyncio
+import dataclasses
 from collections import deque
-from collections.abc import AsyncIterator, Callable, Coroutine
+from collections.abc import AsyncIterator, Callable, Collection, Coroutine
 from contextlib import asynccontextmanager
 from typing import Any
 
@@ -59,13 +60,25 @@ class Deployment:
         clock: Clock | None = None,
         fault_policy: FaultPolicy | None = None,
         overrides: dict[str, dict[str, Any]] | None = None,
+        instances: Collection[str] | None = None,
+        connector: Callable[[Deployment], None] | None = None,
     ) -> None:
+        """``instances``: instantiate only these (default: all); connections between two of them are
+        made, the others are left to ``connector``, which is called once the local connections are
+        made and before any component is attached or set up (it may add instances and connect
+        ports, e.g. to transport proxies)."""
         self.topology = topology
         if clock is None:
             clock = VirtualClock(autojump=True) if topology.spec.clock == "virtual" else RealClock()
         self.clock: Clock = clock
         self.fault_policy: FaultPolicy = fault_policy or topology.spec.fault_policy
-        self.instances: dict[str, Component] = topology.instantiate(overrides)
+        local = topology
+        if instances is not None:
+            keep = {n: s for n, s in topology.spec.instances.items() if n in instances}
+            local = dataclasses.replace(
+                topology, spec=topology.spec.model_copy(update={"instances": keep})
+            )
+        self.instances: dict[str, Component] = local.instantiate(overrides)
         self.unlogged: deque[EventRecord] = deque(maxlen=1000)
         self._event_callbacks: list[Callable[[EventRecord], None]] = []
         self._tg: asyncio.TaskGroup | None = None
@@ -74,6 +87,8 @@ class Deployment:
         self._stop = asyncio.Event()
         self.commands: dict[str, CommandEntry] = {}
         self._connect()
+        if connector is not None:
+            connector(self)
         for component in self.instances.values():
             component._attach(self)
             for opcode, spec in component._commands.items():
@@ -85,6 +100,8 @@ class Deployment:
     # -------------------------------------------------------------- building
     def _connect(self) -> None:
         for c in self.topology.connections:
+            if c.source not in self.instances or c.target not in self.instances:
+                continue
             target = self.instances[c.target].input_callable(c.target_port, c.target_index)
             self.instances[c.source].connect_output(c.source_port, c.source_index, target)
 

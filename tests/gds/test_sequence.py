@@ -119,7 +119,7 @@ def test_seq_cli_refuses_a_bad_file_and_sends_nothing(
     plan.write_text("R0 cmdDisp.CMD_NO_OP\nR1 counter.Counter_Set five\n")
     assert main(["seq", "run", str(plan), str(REF), "--virtual-time"]) == 2
     captured = capsys.readouterr()
-    assert captured.err.startswith(f"error: {plan}:2:25: value must be an integer (U32), not 'five'")
+    assert captured.err.startswith(f"error: {plan}:2:24: value must be an integer (U32), not 'five'")
     assert "cmdDisp.CMD_NO_OP: OK" not in captured.out
 
 

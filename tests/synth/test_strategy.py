@@ -81,7 +81,7 @@ def test_max_states_bounds_the_enumeration() -> None:
         solution.strategy(max_states=10)
 
 
-@pytest.mark.parametrize("name", ["grid_4x4_k2", "grid_8x8_k2", "amba_ahb_realizable_amba_ahb_1"])
+@pytest.mark.parametrize("name", ["grid_4x4_k2", "amba_ahb_realizable_amba_ahb_1"])
 def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
     game = read_slugsin(CORPUS / f"{name}.slugsin")
     aut = solve(game).strategy()

@@ -1,0 +1,74 @@
+"""``fprimepy fpp export TOPOLOGY -o DIR``: the deployment as FPP files (and its JSON dictionary)."""
+
+from __future__ import annotations
+
+import argparse
+
+__all__ = ("register",)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("fpp", help="export a topology as F Prime FPP files")
+    verbs = p.add_subparsers(dest="fpp_verb", required=True, metavar="VERB")
+    e = verbs.add_parser(
+        "export",
+        help="write .fpp files for the types, ports, components, instances and topology",
+        description="Write the topology as flat, classic FPP with explicit ids and opcodes.",
+    )
+    e.add_argument("topology", help="topology YAML file")
+    e.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write")
+    e.add_argument(
+        "--dictionary",
+        metavar="FILE",
+        default=None,
+        help="also write F Prime's JSON dictionary, made by fpp-to-dict from the export",
+    )
+    e.add_argument(
+        "--check", action="store_true", help="run fpp-check on the export and report its errors"
+    )
+    e.add_argument(
+        "--patterns",
+        action="store_true",
+        help="write FPP pattern specifiers (command connections instance ...) instead of the "
+        "runtime's explicit pattern connections",
+    )
+    e.set_defaults(func=_export)
+
+
+def _export(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from fprimepy.fpp import export_topology, fpp_check, fpp_dictionary, write_dictionary
+    from fprimepy.topology import load_topology
+
+    out = Console(highlight=False, soft_wrap=True)
+    err = Console(stderr=True, highlight=False, soft_wrap=True)
+    export = export_topology(load_topology(args.topology), patterns=args.patterns)
+    dictionary = fpp_dictionary(export) if args.dictionary else None
+    folder = export.write(args.output)
+    out.print(f"wrote {folder}: {len(export.fpp_paths)} FPP files", markup=False)
+    for note in export.serial_ports:
+        out.print(f"note: exported as a serial port type: {note}", markup=False)
+    if dictionary is not None:
+        write_dictionary(dictionary, args.dictionary)
+        out.print(
+            f"wrote {args.dictionary}: {len(dictionary['commands'])} commands, "
+            f"{len(dictionary['events'])} events, {len(dictionary['telemetryChannels'])} channels, "
+            f"{len(dictionary['parameters'])} parameters",
+            markup=False,
+        )
+    if args.check:
+        result = fpp_check(folder, export.fpp_paths)
+        for d in result.diagnostics:
+            err.print(f"{d}", markup=False)
+            if d.source_line:
+                err.print(d.source_line, markup=False)
+            for note in d.notes:
+                err.print(f"  {note}", markup=False)
+        if not result.ok:
+            if not result.diagnostics:
+                err.print(result.stderr.strip() or "fpp-check failed", markup=False)
+            err.print(f"fpp-check: {len(result.diagnostics)} error(s)", markup=False)
+            return 1
+        out.print("fpp-check: ok", markup=False)
+    return 0

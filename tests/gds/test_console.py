@@ -1,0 +1,167 @@
+"""The console: completion, in-place explanations, filters, and the real full-screen app driven
+in a terminal (tmux)."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+from rich.console import Console
+
+from fprimepy import EventRecord, Severity, Time
+from fprimepy.gds.completion import CommandCompleter
+from fprimepy.gds.console import ConsoleState
+from fprimepy.gds.dictionary import Dictionary
+from fprimepy.topology import load_topology
+from tests.gds.gdskit import REF, ROOT
+
+
+@pytest.fixture(scope="module")
+def ref_dict() -> Dictionary:
+    return Dictionary.from_topology(load_topology(REF))
+
+
+def plain(renderable: object, width: int = 100) -> str:
+    console = Console(file=None, width=width, color_system=None, record=True)
+    with console.capture() as capture:
+        console.print(renderable)
+    return capture.get()
+
+
+def test_completion_of_names_verbs_and_enum_values(ref_dict: Dictionary) -> None:
+    c = CommandCompleter(ref_dict)
+    assert [v for v, _ in c.candidates("counter.Cou")] == ["counter.Counter_Set"]
+    assert [v for v, _ in c.candidates("he")] == ["help"]
+    assert [v for v, _ in c.candidates("signalGen.SignalGen_Settings 1 2 ")] == [
+        "SINE",
+        "SQUARE",
+        "TRIANGLE",
+    ]
+    assert [v for v, _ in c.candidates("signalGen.SignalGen_Settings 1 2 sq")] == ["SQUARE"]
+    assert c.candidates("signalGen.SignalGen_Settings 1 ") == []  # a number: nothing to offer
+    assert [v for v, _ in c.candidates("filter severity WARN")] == ["WARNING_HI", "WARNING_LO"]
+    assert [v for v, _ in c.candidates("help cmdDisp.CMD_NO_OP")] == [
+        "cmdDisp.CMD_NO_OP",
+        "cmdDisp.CMD_NO_OP_STRING",
+    ]
+
+
+def test_a_bad_command_is_explained_in_place_with_a_caret(ref_dict: Dictionary) -> None:
+    state = ConsoleState(ref_dict)
+    assert state.parse("signalGen.SignalGen_Settings 1 2 SQURE") is None
+    assert plain(state.status).splitlines() == [
+        "cmd> signalGen.SignalGen_Settings 1 2 SQURE",
+        "                                      ^ type must be one of SINE, SQUARE, TRIANGLE, not 'SQURE'",
+    ]
+    assert state.parse("counter.Countr_Set 1") is None
+    assert "did you mean 'counter.Counter_Set'?" in plain(state.status)
+    parsed = state.parse("signalGen.SignalGen_Settings 1.5 0.5 triangle")
+    assert parsed is not None and parsed[1][2].name == "TRIANGLE"
+
+
+def test_help_shows_the_arguments_and_enum_values(ref_dict: Dictionary) -> None:
+    state = ConsoleState(ref_dict)
+    state.help("signalGen.SignalGen_Settings")
+    assert plain(state.status).splitlines() == [
+        "signalGen.SignalGen_Settings(frequency: F32, amplitude: F32, type: SignalType)  opcode 0x1011, async",
+        "  Set frequency (Hz), amplitude and shape.",
+        "  frequency: F32",
+        "  amplitude: F32",
+        "  type: SignalType = SINE | SQUARE | TRIANGLE",
+    ]
+
+
+def test_filters_and_scroll_back_choose_the_visible_events(ref_dict: Dictionary) -> None:
+    state = ConsoleState(ref_dict)
+    for i in range(10):
+        severity = Severity.WARNING_HI if i % 5 == 0 else Severity.ACTIVITY_HI
+        instance = "counter" if i % 2 else "cmdDisp"
+        state.add_event(EventRecord(i, instance, f"E{i}", severity, Time(i), (), f"text {i}"))
+    shown = lambda: [t.plain.split()[-1] for t in state.visible(4)]  # noqa: E731
+    assert shown() == ["6", "7", "8", "9"]
+    state.scroll = 3
+    assert shown() == ["3", "4", "5", "6"]
+    state.set_filter(["severity", "WARNING_HI"])
+    assert shown() == ["0", "5"]
+    state.set_filter(["component", "counter"])
+    assert shown() == ["5"]
+    state.set_filter(["component", "nobody"])
+    assert "no component 'nobody'" in plain(state.status)
+    state.set_filter(["clear"])
+    state.set_filter(["text", "text 7"])
+    assert shown() == ["7"]
+
+
+Capture = Callable[[], str]
+
+
+def _wait_for(capture: Capture, pattern: str, seconds: float = 15.0) -> str:
+    deadline = time.monotonic() + seconds
+    screen = capture()
+    while time.monotonic() < deadline:
+        screen = capture()
+        if re.search(pattern, screen):
+            return screen
+        time.sleep(0.1)
+    raise AssertionError(f"{pattern!r} never appeared on the screen:\n{screen}")
+
+
+@pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux is not installed")
+def test_the_real_console_in_a_terminal(tmp_path: Path) -> None:
+    socket_name = f"fprimepy-test-{os.getpid()}"
+    tmux = ["tmux", "-L", socket_name]
+    command = (
+        f"cd {tmp_path} && PYTHONPATH={ROOT} {sys.executable} -m fprimepy.cli gds {REF} "
+        f"--log-dir {tmp_path / 'run'} 2> {tmp_path / 'stderr.txt'}"
+    )
+    subprocess.run([*tmux, "new-session", "-d", "-s", "gds", "-x", "140", "-y", "40", command], check=True, timeout=10)
+
+    def capture() -> str:
+        done = subprocess.run(
+            [*tmux, "capture-pane", "-p", "-t", "gds"], capture_output=True, text=True, timeout=10
+        )
+        return done.stdout
+
+    def keys(*k: str) -> None:
+        subprocess.run([*tmux, "send-keys", "-t", "gds", *k], check=True, timeout=10)
+
+    try:
+        screen = _wait_for(capture, r"counter\.Count\s+\d+")
+        before = int(re.search(r"counter\.Count\s+(\d+)", screen).group(1))  # type: ignore[union-attr]
+        assert "OpCodeRegistered" in screen and "Telemetry" in screen
+        keys("counter.Cou", "Tab")
+        _wait_for(capture, r"cmd> counter\.Counter_Set")
+        keys(" 420", "Enter")
+        screen = _wait_for(capture, r"counter\.Counter_Set: OK")
+        assert "counter.CountSet: Count set to 420" in screen
+        assert "cmdDisp.OpCodeCompleted: Opcode 1202 completed" in screen
+        screen = _wait_for(capture, r"counter\.Count\s+42\d")
+        after = int(re.search(r"counter\.Count\s+(\d+)", screen).group(1))  # type: ignore[union-attr]
+        assert before < 10 and after >= 420
+        keys("signalGen.SignalGen_Settings 1 2 SQURE", "Enter")
+        screen = _wait_for(capture, r"\^ type must be one of SINE, SQUARE, TRIANGLE")
+        keys("C-u", "quit", "Enter")
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            alive = subprocess.run([*tmux, "has-session", "-t", "gds"], capture_output=True, timeout=10)
+            if alive.returncode != 0:
+                break
+            time.sleep(0.1)
+        assert alive.returncode != 0, "the console did not quit"
+    finally:
+        subprocess.run([*tmux, "kill-server"], capture_output=True, timeout=10)
+    assert (tmp_path / "stderr.txt").read_text() == ""
+    commands = [json.loads(line) for line in (tmp_path / "run" / "commands.jsonl").read_text().splitlines()]
+    assert [(c["command"], c["args"], c["response"]) for c in commands] == [
+        ("counter.Counter_Set", [420], "OK")
+    ]
+    events = (tmp_path / "run" / "events.jsonl").read_text()
+    assert '"text": "Count set to 420"' in events
