@@ -63,6 +63,7 @@ def _export(args: argparse.Namespace) -> int:
             err.print(f"{d}", markup=False)
             if d.source_line:
                 err.print(d.source_line, markup=False)
+                err.print(" " * max(d.col - 1, 0) + "^", markup=False)
             for note in d.notes:
                 err.print(f"  {note}", markup=False)
         if not result.ok:

@@ -33,6 +33,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     from fprimepy.gds.runoptions import add_ground_options
 
     add_ground_options(p)
+    from fprimepy.transport.runoptions import add_transport_options
+
+    add_transport_options(p)
     p.set_defaults(func=_run)
 
 
@@ -60,11 +63,15 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError(f"--duration must not be negative, not {args.duration}")
     topology = load_topology(args.topology)
     console = Console(highlight=False, soft_wrap=True)
+    from fprimepy.transport.runoptions import node_options, run_with_transport
 
     async def main() -> None:
         clock = VirtualClock(autojump=True) if args.virtual_time else None
         deployment = Deployment(
-            topology, clock=clock, overrides=log_dir_overrides(topology, args.log_dir)
+            topology,
+            clock=clock,
+            overrides=log_dir_overrides(topology, args.log_dir),
+            **node_options(topology, args, console),
         )
         if not args.quiet:
 
@@ -78,7 +85,8 @@ def _run(args: argparse.Namespace) -> int:
         from fprimepy.gds.runoptions import run_with_ground
 
         try:
-            await run_with_ground(deployment, args, deployment.run(args.duration), console)
+            ground = run_with_ground(deployment, args, deployment.run(args.duration), console)
+            await run_with_transport(deployment, args, ground, console)
         finally:
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.remove_signal_handler(sig)

@@ -6,7 +6,8 @@
     fprimepy synth --json FILE ...         (a JSON game, the corpus's format)
     fprimepy synth explain SPEC            (interactive explanation of an unrealizable spec)
 
-Exit codes: 0 realizable, 3 unrealizable, 2 bad input, 1 the strategy failed verification.
+Exit codes: 0 realizable, 3 unrealizable, 2 bad input, 1 the strategy failed verification or has
+more than ``--max-states`` states.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import argparse
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
-from fprimepy.errors import InputError, Location
+from fprimepy.errors import InputError, Location, RuntimeFault
 
 if TYPE_CHECKING:
     from fprimepy.logic import GR1Game
@@ -29,7 +30,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "synth",
         help="decide a specification's realizability and synthesize its strategy",
-        description=__doc__.splitlines()[0] if __doc__ else None,
+        description="Decide a specification's realizability and write its strategy automaton. "
+        "Exit 0 realizable, 3 unrealizable, 2 bad input, 1 a strategy that fails verification "
+        "or exceeds --max-states.",
     )
     p.add_argument(
         "spec",
@@ -46,7 +49,12 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         choices=_FORMATS,
         help="automaton format (default: from the output file's suffix, else aut)",
     )
-    p.add_argument("--semantics", choices=("standard", "robotics"), default="standard")
+    p.add_argument(
+        "--semantics",
+        choices=("standard", "robotics"),
+        default="standard",
+        help="initial states: standard (slugs's default) or robotics (LTLMoP's)",
+    )
     p.add_argument(
         "--realizability-only", action="store_true", help="decide only; extract no strategy"
     )
@@ -54,6 +62,13 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument("--no-reorder", action="store_true", help="switch off CUDD dynamic reordering")
     p.add_argument("--no-verify", action="store_true", help="skip the independent verifier")
     p.add_argument("--symbolic", metavar="FILE", help="also dump the symbolic strategy (dd JSON)")
+    p.add_argument(
+        "--max-states",
+        type=int,
+        default=200_000,
+        metavar="N",
+        help="give up the explicit strategy past N states (default 200000)",
+    )
     p.set_defaults(func=run)
 
 
@@ -127,7 +142,14 @@ def run(args: argparse.Namespace) -> int:
         console.print(f"symbolic strategy written to {args.symbolic}")
     if args.realizability_only:
         return EXIT_OK
-    automaton = solution.strategy()
+    if args.max_states < 1:
+        raise InputError(f"--max-states must be positive, not {args.max_states}")
+    try:
+        automaton = solution.strategy(max_states=args.max_states)
+    except OverflowError as exc:
+        raise RuntimeFault(
+            f"{exc}: keep it symbolic with --symbolic FILE, or use --realizability-only"
+        ) from exc
     console.print(
         f"strategy: {len(automaton)} states, {len(automaton.initial)} initial "
         f"({solution.stats.strategy_s:.3f} s)"

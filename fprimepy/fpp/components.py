@@ -103,7 +103,7 @@ def component_definition(
         port = ident(out.name, f"port of {where}")
         body.append(f"output port {port}: {_size(out.size)}{catalog.ref(out.port_type)}")
 
-    body += ["", "# ----- special ports"]
+    body += [*([""] if body else []), "# ----- special ports"]
     for kind in SPECIAL_KINDS:
         port_name = text_event_port(model) if kind == "text event" else model.special(kind)
         if kind == "text event" and model.special("event") is None:
@@ -134,8 +134,7 @@ def component_definition(
         if e.throttle is not None:
             line += f" throttle {e.throttle}"
             if e.every is not None:
-                seconds = int(e.every)
-                useconds = round((e.every - seconds) * 1_000_000)
+                seconds, useconds = divmod(round(e.every * 1_000_000), 1_000_000)
                 line += f" every {{ seconds = {seconds}, useconds = {useconds} }}"
         body.append(line)
 

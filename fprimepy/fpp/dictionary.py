@@ -5,6 +5,10 @@
 topology as a deployment topology, and the tool runs there. Instances are top-level FPP symbols,
 so names are ``instance.NAME``, as the runtime and fprime-gds show them; ids and opcodes are the
 instance's base id plus the explicit relative ids of the export.
+
+One naming difference is FPP's to make: it names a parameter's commands ``<NAME IN UPPER
+CASE>_PRM_SET`` / ``_PRM_SAVE``, where the runtime keeps the parameter's spelling; the two agree
+for upper-case parameter names (every parameter in fprimepy's components). Opcodes always agree.
 """
 
 from __future__ import annotations

@@ -18,6 +18,7 @@ import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from fprimepy.errors import InputError, Location
 from fprimepy.fpp.components import component_definition
@@ -29,7 +30,14 @@ from fprimepy.fpp.topology import instances_fpp, topology_fpp
 from fprimepy.fpp.types import enum_definition
 from fprimepy.topology import Topology
 
-__all__ = ("FILE_LIST", "FRAMEWORK_FILE", "TOPOLOGY_FILE", "FppExport", "FppFile", "export_topology")
+__all__ = (
+    "FILE_LIST",
+    "FRAMEWORK_FILE",
+    "TOPOLOGY_FILE",
+    "FppExport",
+    "FppFile",
+    "export_topology",
+)
 
 FRAMEWORK_FILE = "framework.fpp"
 TOPOLOGY_FILE = "topology.fpp"
@@ -63,6 +71,18 @@ class FppExport:
             if f.path == path:
                 return f.text
         raise KeyError(path)
+
+    def __rich_console__(self, console: Any, options: Any) -> Any:
+        from rich.table import Table
+
+        table = Table(title=f"FPP export of {self.topology}", title_justify="left")
+        table.add_column("file")
+        table.add_column("lines", justify="right")
+        for f in self.files:
+            table.add_row(f.path, str(f.text.count("\n")))
+        yield table
+        for note in self.serial_ports:
+            yield f"serial port type: {note}"
 
     def write_into(self, folder: Path, *, deployment: bool = False) -> None:
         """Write every file under ``folder`` (which must exist); ``deployment`` for fpp-to-dict."""
@@ -111,17 +131,24 @@ def _component_file(name: tuple[str, ...]) -> str:
 
 
 def _check_top_level(topology: Topology, symbols: Symbols) -> None:
+    """FPP puts modules, instances and the topology in one top-level scope: names must differ."""
     modules = {name[0] for name in symbols.owners} | {
         name[0] for name in (*FRAMEWORK_ENUMS.values(), *FRAMEWORK_PORTS.values())
     }
-    for instance in (*topology.spec.instances, topology.name):
+    for instance in topology.spec.instances:
         if instance in modules:
-            what = "topology" if instance == topology.name else "instance"
             raise InputError(
-                f"{what} {instance!r} has the name of the FPP module {instance!r} (a Python "
-                f"package of the deployment); FPP needs them distinct: rename the {what}",
+                f"instance {instance!r} has the name of the FPP module {instance!r} (a Python "
+                "package of the deployment); FPP needs them distinct: rename the instance",
                 Location(topology.source),
             )
+    if topology.name in modules or topology.name in topology.spec.instances:
+        other = "FPP module" if topology.name in modules else "instance"
+        raise InputError(
+            f"topology {topology.name!r} has the name of the {other} {topology.name!r}; "
+            "FPP needs them distinct: rename the topology",
+            Location(topology.source),
+        )
 
 
 def export_topology(topology: Topology, *, patterns: bool = False) -> FppExport:
@@ -162,9 +189,7 @@ def export_topology(topology: Topology, *, patterns: bool = False) -> FppExport:
     files.append(FppFile(TOPOLOGY_FILE, topology_fpp(topology, patterns=patterns)))
     listing = "".join(f"{f.path}\n" for f in files)
     files.append(FppFile(FILE_LIST, listing))
-    serial = tuple(
-        f"{p.__module__}.{p.__qualname__}: {why}" for p, why in catalog.serial.items()
-    )
+    serial = tuple(f"{p.__module__}.{p.__qualname__}: {why}" for p, why in catalog.serial.items())
     return FppExport(
         topology.name,
         tuple(files),

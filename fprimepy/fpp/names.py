@@ -14,8 +14,7 @@ from fprimepy.errors import InputError
 
 __all__ = ("KEYWORDS", "annotation", "ident", "qualified", "string_literal")
 
-KEYWORDS: frozenset[str] = frozenset(
-    """
+_RESERVED = """
     F32 F64 I16 I32 I64 I8 U16 U32 U64 U8 action active activity always array assert async at
     base block bool change choice command component connections constant container cpu default
     diagnostic dictionary do drop else enter entry enum event every exit external false fatal
@@ -24,8 +23,8 @@ KEYWORDS: frozenset[str] = frozenset(
     param passive phase port priority product queue queued record recv red ref reg request resp
     save send serial set severity signal size sizeof stack state string struct sync telemetry text
     throttle time topology true type unmatched update warning with yellow deployment system
-    """.split()
-)
+"""
+KEYWORDS: frozenset[str] = frozenset(_RESERVED.split())
 
 _IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -54,4 +53,6 @@ def string_literal(text: str) -> str:
 
 def annotation(text: str, indent: str = "") -> list[str]:
     """``text`` as FPP pre-annotation lines (``@ ...``), one per line of text; none if empty."""
-    return [f"{indent}@ {line}".rstrip() for line in text.strip().splitlines()] if text.strip() else []
+    return (
+        [f"{indent}@ {line}".rstrip() for line in text.strip().splitlines()] if text.strip() else []
+    )

@@ -46,5 +46,8 @@ class PortCatalog:
             return "serial"
         doc = str(vars(port_type).get("__doc__") or "").strip().split("\n\n")[0]
         signature = f"({params})" if params else ""
-        self.definitions[name] = [*annotation(doc), f"port {ident(name[-1], 'port type')}{signature}{result}"]
+        self.definitions[name] = [
+            *annotation(doc),
+            f"port {ident(name[-1], 'port type')}{signature}{result}",
+        ]
         return qualified(name)

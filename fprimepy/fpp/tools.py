@@ -20,6 +20,7 @@ from fprimepy.errors import InputError
 __all__ = ("FppDiagnostic", "FppResult", "find_tool", "fpp_check", "parse_diagnostics", "run_tool")
 
 _LOCATION = re.compile(r"^(?P<file>.+):(?P<line>\d+)\.(?P<col>\d+)$")
+_TOOL_HEADER = re.compile(r"^fpp(-[a-z-]+)?$")
 TIMEOUT = 120.0
 
 
@@ -65,35 +66,51 @@ def find_tool(name: str) -> Path:
         return beside
     found = shutil.which(name)
     if found is None:
-        raise InputError(f"{name} not found: install the fprime-fpp package (pip install fprime-fpp)")
+        raise InputError(
+            f"{name} not found: install the fprime-fpp package (pip install fprime-fpp)"
+        )
     return Path(found)
 
 
 def parse_diagnostics(text: str) -> tuple[FppDiagnostic, ...]:
-    """The errors in an FPP tool's output (see the module docstring for the format)."""
+    """The errors in an FPP tool's output (see the module docstring for the format).
+
+    A note's further location (``previous occurrence is here:``) is kept as ``file:line:col``.
+    """
     lines = text.splitlines()
     found: list[FppDiagnostic] = []
     location: tuple[str, int, int, str] | None = None
     current: FppDiagnostic | None = None
     notes: list[str] = []
+    skip = -1
     for i, line in enumerate(lines):
         m = _LOCATION.match(line.strip())
         if m:
             source = lines[i + 1] if i + 1 < len(lines) else ""
             location = (m["file"], int(m["line"]), int(m["col"]), source)
+            skip = i + 1
+            if current is not None:
+                notes.append(f"{m['file']}:{m['line']}:{m['col']}")
             continue
         if line.startswith("error: "):
+            if location is not None and notes and notes[-1] == _place(location):
+                notes.pop()
             if current is not None:
                 found.append(_with_notes(current, notes))
             file, row, col, source = location or ("", 0, 0, "")
             current = FppDiagnostic(file, row, col, line[len("error: ") :], source)
             notes, location = [], None
-        elif current is not None and line.strip() and not line.strip() == "^":
-            if location is None or line != location[3]:
-                notes.append(line.strip())
+        elif current is not None and i != skip and line.strip() not in ("", "^"):
+            if _TOOL_HEADER.match(line.strip()):
+                continue
+            notes.append(line.strip())
     if current is not None:
         found.append(_with_notes(current, notes))
     return tuple(found)
+
+
+def _place(location: tuple[str, int, int, str]) -> str:
+    return f"{location[0]}:{location[1]}:{location[2]}"
 
 
 def _with_notes(d: FppDiagnostic, notes: list[str]) -> FppDiagnostic:

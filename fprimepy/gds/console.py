@@ -414,7 +414,17 @@ class ConsoleApp:
             )
         self.state.changed()
 
+    async def _watch_link(self, closed: asyncio.Event) -> None:
+        await closed.wait()
+        self.state.status = Text(
+            "the deployment closed the ground link (quit to leave)", style="bold red"
+        )
+        self.state.note("-- ground link closed --", "bold red")
+
     async def run(self) -> None:
+        closed = getattr(self.ground, "closed", None)
+        if isinstance(closed, asyncio.Event):
+            self._spawn(self._watch_link(closed))
         try:
             await self.application.run_async()
         finally:

@@ -16,10 +16,11 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-from collections.abc import Awaitable, Callable
+from collections.abc import Callable, Coroutine
 from typing import Any, Literal, TypeVar
 
 from fprimepy.core.fw import EventRecord, TlmRecord
+from fprimepy.errors import RuntimeFault
 from fprimepy.gds.codec import event_packet, telemetry_packet
 from fprimepy.gds.dictionary import Dictionary
 from fprimepy.gds.framing import Framing, make_framing
@@ -256,7 +257,7 @@ class GroundLink:
 
     async def run_with(
         self,
-        body: Awaitable[T],
+        body: Coroutine[Any, Any, T],
         *,
         mode: Literal["connect", "serve"],
         host: str,
@@ -266,7 +267,13 @@ class GroundLink:
         """Run ``body`` (typically ``deployment.run()``) with the link connecting or serving."""
         task: asyncio.Task[None] | None = None
         if mode == "serve":
-            await self.serve(host, port)
+            try:
+                await self.serve(host, port)
+            except OSError as exc:
+                body.close()
+                raise RuntimeFault(
+                    f"cannot serve on {host}:{port}: {exc.strerror or exc}"
+                ) from None
         else:
             task = asyncio.get_running_loop().create_task(self.connect(host, port))
         if on_ready is not None:

@@ -1,12 +1,19 @@
 """The ground options of ``fprimepy run``: ``--gds HOST:PORT`` (a client of a ground system such as
 fprime-gds, which listens), ``-a/--address`` and ``-p/--port`` (how ``fprime-gds --app`` launches an
 application: ``<app> -p PORT -a ADDRESS``), ``--serve HOST:PORT`` (a server for ``fprimepy gds
---connect`` and ``fprimepy cmd``) and ``--framing fprime|ccsds``."""
+--connect`` and ``fprimepy cmd``) and ``--framing fprime|ccsds``.
+
+fprime-gds launches an ``--app`` as ``<app> -p PORT -a ADDRESS`` (with ``-d DEPLOYMENT_DIR`` when
+not inside an F Prime project), so a two-line wrapper script makes a fprimepy deployment its app::
+
+    #!/bin/sh
+    exec fprimepy run topologies/ref.yaml --framing fprime "$@"
+"""
 
 from __future__ import annotations
 
 import argparse
-from collections.abc import Awaitable
+from collections.abc import Coroutine
 from typing import Any, TypeVar
 
 from fprimepy.errors import InputError
@@ -36,12 +43,8 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
     )
 
 
-async def run_with_ground(
-    deployment: Any, args: argparse.Namespace, body: Awaitable[T], console: Any
-) -> T:
-    """Await ``body`` with the ground link the options ask for (none: just ``body``)."""
+def _target(args: argparse.Namespace) -> tuple[str, int] | None:
     from fprimepy.gds.address import DEFAULT_HOST, parse_address
-    from fprimepy.gds.link import GroundLink
 
     target: tuple[str, int] | None = None
     if args.gds is not None:
@@ -49,9 +52,32 @@ async def run_with_ground(
     elif args.port is not None or args.address is not None:
         if args.port is None:
             raise InputError("-a/--address needs -p/--port")
+        if not 0 < args.port < 65536:
+            raise InputError(f"-p/--port must be 1 to 65535, not {args.port}")
         target = (args.address or DEFAULT_HOST, args.port)
     if target is not None and args.serve is not None:
         raise InputError("choose --gds (connect to a ground system) or --serve, not both")
+    if args.serve is not None:
+        parse_address(args.serve, option="--serve", listen=True)
+    return target
+
+
+async def run_with_ground(
+    deployment: Any, args: argparse.Namespace, body: Coroutine[Any, Any, T], console: Any
+) -> T:
+    """Await ``body`` with the ground link the options ask for (none: just ``body``).
+
+    Raises:
+        InputError: for contradictory or malformed options (``body`` is then closed unrun).
+    """
+    from fprimepy.gds.address import parse_address
+    from fprimepy.gds.link import GroundLink
+
+    try:
+        target = _target(args)
+    except InputError:
+        body.close()
+        raise
     if target is None and args.serve is None:
         return await body
     link = GroundLink(deployment, framing=args.framing)
@@ -61,7 +87,7 @@ async def run_with_ground(
             f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)[/dim]"
         )
         return await link.run_with(body, mode="connect", host=host, port=port)
-    host, port = parse_address(args.serve, option="--serve")
+    host, port = parse_address(args.serve, option="--serve", listen=True)
 
     def ready(lk: GroundLink) -> None:
         console.print(

@@ -9,6 +9,7 @@ shortened wherever the straight line stays inside the allowed area ("string pull
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Sequence
 
 from shapely.geometry import LineString, Point
@@ -53,7 +54,7 @@ def route_to(
         return [goal.point]
     chain = decomposition.path(here.name, goal.name, avoid=avoid)
     points: list[XY] = [start]
-    for a, b in zip(chain, chain[1:], strict=False):
+    for a, b in itertools.pairwise(chain):
         face = decomposition.face(a, b)
         middle = face.interpolate(0.5, normalized=True)
         points.append((float(middle.x), float(middle.y)))

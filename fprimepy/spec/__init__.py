@@ -6,13 +6,8 @@
 ``.slugsin``, JTLV ``.smv``/``.ltl`` and JSON forms.
 """
 
-from fprimepy.spec.compile import (
-    CompiledSpec,
-    SentenceInfo,
-    compile_path,
-    compile_project,
-    lower_project,
-)
+from fprimepy.spec.compile import compile_path, compile_project, lower_project
+from fprimepy.spec.compiled import CompiledSpec, SentenceInfo
 from fprimepy.spec.json_game import game_to_json
 from fprimepy.spec.jtlv import game_to_ltl, game_to_smv, write_jtlv
 from fprimepy.spec.loading import load_project

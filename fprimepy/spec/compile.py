@@ -150,6 +150,14 @@ def check_names(project: Project, regions: Regions | None = None) -> None:
                 )
             seen[name] = kind
     if regions is not None:
+        variables = regions.encoding.bits
+        for name in variables:
+            if name in seen:
+                raise InputError(
+                    f"{name!r} is both {_a(seen[name])} and a region variable of the game; "
+                    "rename it",
+                    Location(project.file),
+                )
         for name in regions.names:
             if name in seen:
                 raise InputError(

@@ -105,7 +105,7 @@ class ExpressionLowering:
                 node.pos,
             )
         known = [*v.sensors, *v.robot, *self.internal, *self.groups.names()]
-        regions = list(v.regions.names) if v.regions is not None else []
+        regions = [r for r in v.regions.names if "$" not in r] if v.regions is not None else []
         candidates = regions if region_context else known + regions
         close = difflib.get_close_matches(node.name, candidates, n=1) or difflib.get_close_matches(
             node.name, known + regions, n=1

@@ -18,7 +18,7 @@ from fprimepy.logic.formula import (
     disj,
 )
 
-__all__ = ("literal", "push_next", "rename", "substitute")
+__all__ = ("literal", "push_next", "substitute")
 
 
 def literal(name: str, value: bool, primed: bool = False) -> Formula:
@@ -60,13 +60,3 @@ def substitute(f: Formula, fn: Callable[[str, bool], Formula]) -> Formula:
 def push_next(f: Formula) -> Formula:
     """The formula with ``next`` on variables only: ``next(a & b)`` -> ``next(a) & next(b)``."""
     return substitute(f, lambda name, primed: Next(Var(name)) if primed else Var(name))
-
-
-def rename(f: Formula, names: dict[str, str]) -> Formula:
-    """The formula with variables renamed by ``names`` (others kept)."""
-
-    def fn(name: str, primed: bool) -> Formula:
-        atom: Formula = Var(names.get(name, name))
-        return Next(atom) if primed else atom
-
-    return substitute(f, fn)

@@ -68,9 +68,20 @@ class SentenceLowering(ExpressionLowering):
             )
         return "env_safety" if sensors else "sys_safety"
 
-    def _liveness_part(self, body: ast.Expr) -> Part:
+    def _liveness_part(self, body: ast.Expr, warn: bool = False) -> Part:
+        """LTLMoP's rule: the first proposition decides whose goal a liveness is."""
         names = self._names(body)
-        return "env_liveness" if names and names[0][1] == "sensor" else "sys_liveness"
+        part: Part = "env_liveness" if names and names[0][1] == "sensor" else "sys_liveness"
+        if warn and len({kind for _, kind in names}) > 1:
+            first = names[0][0]
+            label = first.name if isinstance(first, ast.Name) else locative_key(first)
+            whose = "an environment" if part == "env_liveness" else "a robot"
+            self._warn(
+                f"this goal mixes sensor and robot propositions; it is {whose} goal because "
+                f"{label!r} comes first (as in LTLMoP)",
+                first.pos,
+            )
+        return part
 
     def _stay(self, pos: ast.Pos) -> Formula:
         regions = self.vocabulary.regions
@@ -120,7 +131,7 @@ class SentenceLowering(ExpressionLowering):
                 c = self.expr(cond, NOW, env_safety=part == "env_safety")
                 return [Lowered(part, combine(c, r))]
             case ast.Liveness(body):
-                part = self._liveness_part(body)
+                part = self._liveness_part(body, warn=True)
                 r = self.expr(body, NOW, liveness=True)
                 if cond is None:
                     return [Lowered(part, r)]

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Iterable
+from dataclasses import dataclass
 from importlib import resources
 from typing import Any
 
@@ -46,17 +47,12 @@ def keywords() -> frozenset[str]:
     return frozenset(words)
 
 
+@dataclass(frozen=True)
 class SpecLine:
     """One line of specification text with its 1-based line number in the file."""
 
-    __slots__ = ("line", "text")
-
-    def __init__(self, line: int, text: str) -> None:
-        self.line = line
-        self.text = text
-
-    def __repr__(self) -> str:
-        return f"SpecLine({self.line}, {self.text!r})"
+    line: int
+    text: str
 
 
 def sentence_lines(lines: Iterable[tuple[int, str]]) -> list[SpecLine]:
@@ -318,12 +314,42 @@ def _terminal_word(name: str) -> str:
     return name.lower()
 
 
+#: first words of SLURP's natural language (ltlmop.md §1.8) and what structured English says
+_INSTEAD = {
+    "patrol": "'visit X'",
+    "avoid": "'always not X'",
+    "search": "'visit X'",
+    "goto": "'go to X'",
+    "when": "'if ... then ...'",
+    "whenever": "'if ... then ...'",
+    "never": "'always not X'",
+}
+
+
+def _hint(text: str) -> str:
+    words = text.split()
+    first = words[0].lower() if words else ""
+    if first in _INSTEAD:
+        return f" ('{words[0]}' is not structured English: write {_INSTEAD[first]})"
+    return ""
+
+
 def parse_sentence(text: str, line: int = 1, file: str | None = None) -> ast.Sentence:
     """Parse one sentence written on ``line`` of ``file``.
 
     Raises:
         InputError: with the line, the column and a caret, when the text is not a sentence.
     """
+    try:
+        return _parse(text, line, file)
+    except InputError as exc:
+        hint = _hint(text)
+        if not hint:
+            raise
+        raise InputError(exc.message + hint, exc.location, source_line=exc.source_line) from None
+
+
+def _parse(text: str, line: int, file: str | None) -> ast.Sentence:
     try:
         tree = _parser().parse(text)
     except lark.exceptions.UnexpectedCharacters as exc:

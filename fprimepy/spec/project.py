@@ -24,6 +24,7 @@ Every sentence keeps its line (and column) in the file it was written in.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -143,6 +144,15 @@ class Project:
     @property
     def action_names(self) -> tuple[str, ...]:
         return tuple(a.name for a in self.actions)
+
+    def __rich_repr__(self) -> Iterator[Any]:
+        yield self.name
+        yield "sensors", self.sensors
+        yield "actions", tuple(f"{a.name} ({a.kind})" for a in self.actions)
+        yield "customs", self.customs, ()
+        yield "map", str(self.map_path) if self.map_path else None, None
+        yield "sentences", sum(1 for _, t in self.source.lines if t.strip() and t.strip()[0] != "#")
+        yield "options", self.options
 
     @property
     def file(self) -> str | None:

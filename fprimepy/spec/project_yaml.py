@@ -166,7 +166,7 @@ def _specification(doc: _Yaml) -> tuple[SourceText, Path | None]:
     node = _node_of(doc.node, "specification")
     if "\n" not in value.strip() and isinstance(node, yaml.ScalarNode) and node.style is None:
         spec_path = doc.path.parent / value.strip()
-        if spec_path.suffix in (".txt", ".ltl", ".se", ".spec") or spec_path.is_file():
+        if spec_path.suffix in (".txt", ".ltl", ".se") or spec_path.is_file():
             try:
                 text = spec_path.read_text(encoding="utf-8")
             except OSError:

@@ -151,12 +151,16 @@ def _nu_x(
     start: Node | None,
     stats: FixpointStats,
 ) -> Node:
-    """``nu X. cpre(live | (!J^e_i & X'))``, from ``start`` (recycled) or TRUE."""
+    """``nu X. cpre(live | (!J^e_i & X'))`` below ``start`` (or from TRUE).
+
+    From a ``start`` above the greatest fixpoint, ``X := X & cpre(..X..)`` decreases to it.
+    """
     bdd = g.bdd
     if not_assumption == bdd.false:
         stats.cpre_calls += 1
         stats.x_steps += 1
-        return cpre(g, live)
+        reached = cpre(g, live)
+        return reached if start is None else reached & start
     x = bdd.true if start is None else start
     while True:
         stats.cpre_calls += 1
@@ -176,8 +180,14 @@ def _mu_y(
     not_assumptions: Sequence[Node],
     previous: GoalLayers | None,
     stats: FixpointStats,
+    *,
+    inside_z: bool,
 ) -> GoalLayers:
-    """``mu Y. \\/_i nu X. cpre((J^s_j & Z') | Y' | (!J^e_i & X'))`` with its layers."""
+    """``mu Y. \\/_i nu X. cpre((J^s_j & Z') | Y' | (!J^e_i & X'))`` with its layers.
+
+    ``inside_z``: compute every ``nu X`` below ``Z`` (sound: at the fixpoint every X state is
+    winning, so the restriction changes nothing there, and it is monotone in ``Z`` on the way).
+    """
     bdd = g.bdd
     reach_goal = goal & g.prime(z)
     layers = GoalLayers()
@@ -189,9 +199,10 @@ def _mu_y(
         new_y = y
         xs: list[Node] = []
         for i, not_a in enumerate(not_assumptions):
-            start = None
+            start = z if inside_z else None
             if previous is not None and previous.y:
-                start = previous.x[r][i] if r < len(previous.x) else previous.y[-1]
+                recycled = previous.x[r][i] if r < len(previous.x) else previous.y[-1]
+                start = recycled if start is None else recycled & start
             x = _nu_x(g, live, not_a, start, stats)
             xs.append(x)
             new_y = new_y | x
@@ -209,6 +220,7 @@ def solve_fixpoint(
     semantics: Semantics = "standard",
     early_exit: bool = True,
     recycle: bool = True,
+    inside_z: bool = True,
     progress: ProgressHook | None = None,
 ) -> WinningRegion:
     """The winning set ``nu Z. /\\_j mu Y. \\/_i nu X. cpre(...)`` with every goal's layers."""
@@ -228,7 +240,7 @@ def solve_fixpoint(
         stats.rounds = step // n_goals + 1
         step += 1
         previous = layers[j] if recycle and layers[j].y else None
-        layers[j] = _mu_y(g, z, g.sys_goals[j], not_assumptions, previous, stats)
+        layers[j] = _mu_y(g, z, g.sys_goals[j], not_assumptions, previous, stats, inside_z=inside_z)
         y_j = layers[j].y[-1] if layers[j].y else bdd.false
         new_z = z & y_j
         if progress is not None:

@@ -10,7 +10,7 @@ from pathlib import Path
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 
-from fprimepy.errors import InputError
+from fprimepy.errors import FprimepyError, InputError
 from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth.backend import Node
 from fprimepy.synth.fixpoint import Semantics, WinningRegion, losing_initial_states, solve_fixpoint
@@ -28,7 +28,7 @@ __all__ = ("SEMANTICS", "Solution", "SolveStats", "Unrealizable", "solve")
 SEMANTICS: tuple[Semantics, ...] = ("standard", "robotics")
 
 
-class Unrealizable(Exception):
+class Unrealizable(FprimepyError):
     """Asked for the strategy of an unrealizable game."""
 
 

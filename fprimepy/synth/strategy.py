@@ -18,6 +18,7 @@ breadth-first from the initial states, choosing ONE system move per state and en
 from __future__ import annotations
 
 import json
+import os
 import time
 from collections import deque
 from collections.abc import Iterator
@@ -59,10 +60,12 @@ class SymbolicStrategy:
         # dd's JSON loader cannot read constant roots: those go to the sidecar
         constants = {k: u == bdd.true for k, u in named.items() if u in (bdd.true, bdd.false)}
         roots = {k: u for k, u in named.items() if k not in constants}
+        # written atomically: a temporary file in the same folder, then a rename
+        partial = path.with_name(f".{path.name}.partial")
         if roots:
-            bdd.dump(str(path), roots=roots, filetype="json")
+            bdd.dump(str(partial), roots=roots, filetype="json")
         else:
-            path.write_text(json.dumps({"level_of_var": {}, "roots": {}}) + "\n")
+            partial.write_text(json.dumps({"level_of_var": {}, "roots": {}}) + "\n")
         sidecar = {
             "env_vars": list(self.game.env_vars),
             "sys_vars": list(self.game.sys_vars),
@@ -71,15 +74,25 @@ class SymbolicStrategy:
             "constants": constants,
             "goal_count": len(self.moves),
         }
-        path.with_suffix(".vars.json").write_text(json.dumps(sidecar, indent=1) + "\n")
+        sidecar_path = path.with_suffix(".vars.json")
+        sidecar_partial = sidecar_path.with_name(f".{sidecar_path.name}.partial")
+        sidecar_partial.write_text(json.dumps(sidecar, indent=1) + "\n")
+        os.replace(partial, path)
+        os.replace(sidecar_partial, sidecar_path)
 
 
 def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:
-    """Goal-by-goal positional strategies from the stored layers (slugs's extraction order)."""
+    """Goal-by-goal positional strategies from the stored layers (slugs's extraction order).
+
+    For layer ``(r, i)`` with target ``T = (J^s_j & Z') | Y[r-1]' | (!J^e_i & X[r][i]')``, the
+    (state, env move) pairs not covered yet that ``X[r][i]`` can push into ``T`` (one relational
+    product ``\\E y' . sys_trans & T``) take the moves into ``T``; both transition relations are
+    conjoined once at the end, not per layer.
+    """
     bdd = g.bdd
+    be = g.backend
     z_next = g.prime(region.z)
     not_assumptions = [~a for a in g.env_goals]
-    admissible = g.sys_trans & g.env_trans
     moves: list[Node] = []
     for goal, layers in zip(g.sys_goals, region.layers, strict=True):
         reach_goal = goal & z_next
@@ -89,12 +102,12 @@ def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:
         for y, xs in zip(layers.y, layers.x, strict=True):
             live = reach_goal | g.prime(below)
             for x, not_a in zip(xs, not_assumptions, strict=True):
-                paths = admissible & x & (live | (not_a & g.prime(x)))
-                new_cases = bdd.exist(g.sys_primed, paths) & ~covered
-                relation = relation | (paths & new_cases)
+                target = live | (not_a & g.prime(x))
+                new_cases = x & be.and_exists(g.sys_trans, target, g.sys_primed) & ~covered
+                relation = relation | (new_cases & target)
                 covered = covered | new_cases
             below = y
-        moves.append(relation)
+        moves.append(relation & g.sys_trans & g.env_trans)
     return SymbolicStrategy(g, region.z, moves)
 
 
@@ -103,15 +116,15 @@ def _let(bdd: Bdd, values: dict[str, bool], u: Node) -> Node:
     return bdd.let(values, u) if values else u
 
 
-def _assignments(bdd: object, u: Node, care: tuple[str, ...]) -> list[dict[str, bool]]:
+def _assignments(bdd: Bdd, u: Node, care: tuple[str, ...]) -> list[dict[str, bool]]:
     """Every assignment of ``care`` satisfying ``u``, in a fixed order (binary counting)."""
-    found = list(bdd.pick_iter(u, care_vars=set(care)))  # type: ignore[attr-defined]
+    found = list(bdd.pick_iter(u, care_vars=set(care)))
     found.sort(key=lambda a: tuple(a[v] for v in care))
     return found
 
 
-def _first(bdd: object, u: Node, care: tuple[str, ...], limit: int) -> Iterator[dict[str, bool]]:
-    for k, a in enumerate(bdd.pick_iter(u, care_vars=set(care))):  # type: ignore[attr-defined]
+def _first(bdd: Bdd, u: Node, care: tuple[str, ...], limit: int) -> Iterator[dict[str, bool]]:
+    for k, a in enumerate(bdd.pick_iter(u, care_vars=set(care))):
         if k >= limit:
             return
         yield a
@@ -127,12 +140,9 @@ def _initial_states(
         return [({v: a[v] for v in g.env_vars}, {v: a[v] for v in g.sys_vars}) for a in states]
     result = []
     for x in _assignments(bdd, bdd.exist(g.sys_vars, g.env_init), g.env_vars):
-        choices = _let(bdd, x, start)
-        y = min(
-            _first(bdd, choices, g.sys_vars, _CANDIDATES),
-            key=lambda a: tuple(a[v] for v in g.sys_vars),
-        )
-        result.append((x, y))
+        choices = list(_first(bdd, _let(bdd, x, start), g.sys_vars, _CANDIDATES))
+        if choices:
+            result.append((x, min(choices, key=lambda a: tuple(a[v] for v in g.sys_vars))))
     return result
 
 

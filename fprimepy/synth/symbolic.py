@@ -11,6 +11,7 @@ the state-based reading of Bloem et al. 2012 with the goal evaluated where ``cpr
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -142,9 +143,6 @@ class SymbolicGame:
         """The BDD of a formula over this game's variables."""
         return FormulaBuilder(self.backend).build(f, primed)
 
-    def state_cube(self, values: dict[str, bool]) -> Node:
-        return self.bdd.cube(values)
-
 
 def _ordered_conjunction(nodes: Iterable[Node], bdd: Bdd) -> Node:
     """Conjoin transition conjuncts smallest-support-first, then balanced (measured: avoids the
@@ -167,8 +165,6 @@ def build_symbolic(
     Raises:
         InputError: if the game is not well formed (e.g. nested ``next``).
     """
-    import time
-
     start = time.perf_counter()
     be = backend if isinstance(backend, Backend) else open_backend(backend, reorder=reorder)
     bdd = be.bdd

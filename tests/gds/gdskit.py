@@ -35,9 +35,7 @@ patterns:
 
 def ref_deployment(tmp_path: Path, clock: VirtualClock | None = None, **extra: Any) -> Deployment:
     overrides = {"prmDb": {"path": str(tmp_path / "params.dat")}, **extra}
-    return Deployment(
-        load_topology(REF), clock=clock or VirtualClock(), overrides=overrides
-    )
+    return Deployment(load_topology(REF), clock=clock or VirtualClock(), overrides=overrides)
 
 
 def sequencer_topology(tmp_path: Path) -> Path:

@@ -122,7 +122,11 @@ def test_the_real_console_in_a_terminal(tmp_path: Path) -> None:
         f"cd {tmp_path} && PYTHONPATH={ROOT} {sys.executable} -m fprimepy.cli gds {REF} "
         f"--log-dir {tmp_path / 'run'} 2> {tmp_path / 'stderr.txt'}"
     )
-    subprocess.run([*tmux, "new-session", "-d", "-s", "gds", "-x", "140", "-y", "40", command], check=True, timeout=10)
+    subprocess.run(
+        [*tmux, "new-session", "-d", "-s", "gds", "-x", "140", "-y", "40", command],
+        check=True,
+        timeout=10,
+    )
 
     def capture() -> str:
         done = subprocess.run(
@@ -151,7 +155,9 @@ def test_the_real_console_in_a_terminal(tmp_path: Path) -> None:
         keys("C-u", "quit", "Enter")
         deadline = time.monotonic() + 10
         while time.monotonic() < deadline:
-            alive = subprocess.run([*tmux, "has-session", "-t", "gds"], capture_output=True, timeout=10)
+            alive = subprocess.run(
+                [*tmux, "has-session", "-t", "gds"], capture_output=True, timeout=10
+            )
             if alive.returncode != 0:
                 break
             time.sleep(0.1)
@@ -159,9 +165,85 @@ def test_the_real_console_in_a_terminal(tmp_path: Path) -> None:
     finally:
         subprocess.run([*tmux, "kill-server"], capture_output=True, timeout=10)
     assert (tmp_path / "stderr.txt").read_text() == ""
-    commands = [json.loads(line) for line in (tmp_path / "run" / "commands.jsonl").read_text().splitlines()]
+    commands = [
+        json.loads(line) for line in (tmp_path / "run" / "commands.jsonl").read_text().splitlines()
+    ]
     assert [(c["command"], c["args"], c["response"]) for c in commands] == [
         ("counter.Counter_Set", [420], "OK")
     ]
     events = (tmp_path / "run" / "events.jsonl").read_text()
     assert '"text": "Count set to 420"' in events
+
+
+@pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux is not installed")
+def test_the_console_attached_to_a_serving_deployment_runs_a_sequence(tmp_path: Path) -> None:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    server = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "fprimepy.cli",
+            "run",
+            str(REF),
+            "--serve",
+            f"127.0.0.1:{port}",
+            "--quiet",
+            "--duration",
+            "60",
+        ],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    (tmp_path / "plan.seq").write_text("R0.2 counter.Counter_Set 900\nR0.2 cmdDisp.CMD_NO_OP\n")
+    socket_name = f"fprimepy-test-{os.getpid()}-connect"
+    tmux = ["tmux", "-L", socket_name]
+    try:
+        assert server.stdout is not None
+        assert f"serving on 127.0.0.1:{port}" in server.stdout.readline()
+        command = (
+            f"cd {tmp_path} && PYTHONPATH={ROOT} {sys.executable} -m fprimepy.cli gds "
+            f"--connect 127.0.0.1:{port} --dictionary {REF} --log-dir {tmp_path / 'run'}"
+        )
+        subprocess.run(
+            [*tmux, "new-session", "-d", "-s", "gds", "-x", "140", "-y", "40", command],
+            check=True,
+            timeout=10,
+        )
+
+        def capture() -> str:
+            return subprocess.run(
+                [*tmux, "capture-pane", "-p", "-t", "gds"],
+                capture_output=True,
+                text=True,
+                timeout=10,
+            ).stdout
+
+        _wait_for(capture, r"counter\.Count\s+\d+")
+        subprocess.run(
+            [*tmux, "send-keys", "-t", "gds", "seq run plan.seq", "Enter"], check=True, timeout=10
+        )
+        screen = _wait_for(capture, r"sequence plan\.seq done: 2 command\(s\) OK")
+        assert "plan.seq:1 counter.Counter_Set: OK" in screen
+        assert "counter.CountSet: Count set to 900" in screen
+        assert "cmdDisp.NoOpReceived: Received a NO-OP command" in screen
+        _wait_for(capture, r"counter\.Count\s+90\d")
+        subprocess.run([*tmux, "send-keys", "-t", "gds", "C-c"], check=True, timeout=10)
+    finally:
+        subprocess.run([*tmux, "kill-server"], capture_output=True, timeout=10)
+        server.terminate()
+        server.wait(timeout=10)
+        if server.stdout is not None:
+            server.stdout.close()
+    commands = (tmp_path / "run" / "commands.jsonl").read_text().splitlines()
+    assert [json.loads(c)["command"] for c in commands] == [
+        "counter.Counter_Set",
+        "cmdDisp.CMD_NO_OP",
+    ]

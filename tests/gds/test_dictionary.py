@@ -45,7 +45,9 @@ def test_json_has_fpp_to_dict_shape_with_framework_types(ref_dict: Dictionary) -
     assert string_arg["formalParams"][0]["type"] == {"name": "string", "kind": "string", "size": 40}
 
 
-def test_reading_the_json_back_gives_the_same_ids_and_types(ref_dict: Dictionary, tmp_path: Path) -> None:
+def test_reading_the_json_back_gives_the_same_ids_and_types(
+    ref_dict: Dictionary, tmp_path: Path
+) -> None:
     path = tmp_path / "dict.json"
     ref_dict.write(path)
     again = load_dictionary(path)

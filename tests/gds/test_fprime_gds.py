@@ -7,6 +7,7 @@ its own ZeroMQ sockets in the test's folder); ``fprimepy run --gds`` connects to
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import os
 import signal
@@ -24,7 +25,9 @@ from tests.gds.gdskit import REF, ROOT
 
 BIN = Path(sys.executable).parent
 HAVE_GDS = importlib.util.find_spec("fprime_gds") is not None and (BIN / "fprime-gds").exists()
-needs_gds = pytest.mark.skipif(not HAVE_GDS, reason="fprime-gds is not installed (pip install fprime-gds==4.4.1)")
+needs_gds = pytest.mark.skipif(
+    not HAVE_GDS, reason="fprime-gds is not installed (pip install fprime-gds==4.4.1)"
+)
 
 
 def _free_port() -> int:
@@ -43,10 +46,9 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait(timeout=5)
-    try:  # the GDS's comm and plugin processes share the group and may outlive its parent
+    # the GDS's comm and plugin processes share the group and may outlive its parent
+    with contextlib.suppress(ProcessLookupError):
         os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
 
 
 def _cli(*args: str, timeout: float = 30) -> str:
@@ -65,29 +67,76 @@ def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str)
     zmq = ["--zmq-transport", f"ipc://{tmp_path}/zin", f"ipc://{tmp_path}/zout"]
     selection = "fprime" if framing == "fprime" else "space-packet-space-data-link"
     common = ["--dictionary", str(dictionary), *zmq]
+    if framing == "fprime":
+        # fprime-gds launches the deployment itself, as it launches F Prime apps: <app> -p PORT -a ADDR
+        app = tmp_path / "fprimepy-ref"
+        app.write_text(
+            f"#!/bin/sh\nPYTHONPATH={ROOT} exec {sys.executable} -m fprimepy.cli run {REF} "
+            f'--framing fprime --quiet --duration 90 "$@"\n'
+        )
+        app.chmod(0o755)
+        launch = ["-d", str(tmp_path), "--app", str(app)]
+    else:
+        launch = ["-n"]
     gds = subprocess.Popen(
-        [str(BIN / "fprime-gds"), "-n", "-g", "none", "--framing-selection", selection,
-         "--ip-address", "127.0.0.1", "--ip-port", str(port), "-l", str(tmp_path / "logs"), *common],
-        cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+        [
+            str(BIN / "fprime-gds"),
+            *launch,
+            "-g",
+            "none",
+            "--framing-selection",
+            selection,
+            "--ip-address",
+            "127.0.0.1",
+            "--ip-port",
+            str(port),
+            "-l",
+            str(tmp_path / "logs"),
+            *common,
+        ],
+        cwd=tmp_path,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
     )
     fsw: subprocess.Popen[bytes] | None = None
     try:
         time.sleep(3)  # the GDS starts its middleware, comm and plugin processes
-        fsw = subprocess.Popen(
-            [sys.executable, "-m", "fprimepy.cli", "run", str(REF), "-p", str(port), "-a", "127.0.0.1",
-             "--framing", framing, "--quiet", "--duration", "90"],
-            cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)},
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
-        )
+        if framing == "ccsds":
+            fsw = subprocess.Popen(
+                [
+                    sys.executable,
+                    "-m",
+                    "fprimepy.cli",
+                    "run",
+                    str(REF),
+                    "--gds",
+                    f"127.0.0.1:{port}",
+                    "--framing",
+                    framing,
+                    "--quiet",
+                    "--duration",
+                    "90",
+                ],
+                cwd=tmp_path,
+                env={**os.environ, "PYTHONPATH": str(ROOT)},
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+                start_new_session=True,
+            )
         # telemetry flows: the counter ticks once a second
         first = _cli("channels", *common, "-c", "counter", "-t", "20")
         assert "counter.Count (4608)" in first, first
         watcher = subprocess.Popen(
             [str(BIN / "fprime-cli"), "events", *common, "-t", "30", "-s", "Count set to 777"],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
         )
         try:
-            for _ in range(10):  # the watcher needs a moment to subscribe; the command is idempotent
+            for _ in range(
+                10
+            ):  # the watcher needs a moment to subscribe; the command is idempotent
                 time.sleep(1.5)
                 _cli("command-send", *common, "counter.Counter_Set", "--arguments", "777")
                 if watcher.poll() is not None:
@@ -97,7 +146,10 @@ def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str)
             if watcher.poll() is None:
                 watcher.kill()
                 watcher.wait(timeout=5)
-        assert "counter.CountSet (4609)" in out and "EventSeverity.ACTIVITY_HI : Count set to 777" in out, out
+        assert (
+            "counter.CountSet (4609)" in out
+            and "EventSeverity.ACTIVITY_HI : Count set to 777" in out
+        ), out
         after = _cli("channels", *common, "-c", "counter", "-t", "20")
         value = int(after.strip().splitlines()[-1].split()[-1])
         assert value >= 777, after

@@ -93,7 +93,9 @@ async def test_ccsds_link_as_a_client_of_a_listening_ground_system(tmp_path: Pat
     dep = ref_deployment(tmp_path)
     link = GroundLink(dep, framing="ccsds")
     async with dep.running():
-        task = asyncio.create_task(link.connect("127.0.0.1", port, retry_interval=0.05, attempts=20))
+        task = asyncio.create_task(
+            link.connect("127.0.0.1", port, retry_interval=0.05, attempts=20)
+        )
         names = []
         async with asyncio.timeout(5):
             while "cmdDisp.OpCodeCompleted" not in names:
@@ -105,7 +107,11 @@ async def test_ccsds_link_as_a_client_of_a_listening_ground_system(tmp_path: Pat
         await link.close()
     server.close()
     await server.wait_closed()
-    assert names[:3] == ["cmdDisp.OpCodeDispatched", "cmdDisp.NoOpReceived", "cmdDisp.OpCodeCompleted"]
+    assert names[:3] == [
+        "cmdDisp.OpCodeDispatched",
+        "cmdDisp.NoOpReceived",
+        "cmdDisp.OpCodeCompleted",
+    ]
 
 
 def _free_port() -> int:
@@ -117,12 +123,25 @@ def _free_port() -> int:
         return port
 
 
-def test_cmd_cli_exit_status_is_the_response_code(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cmd_cli_exit_status_is_the_response_code(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     port = _free_port()
     dictionary = tmp_path / "dict.json"
     assert main(["dict", str(REF), "-o", str(dictionary)]) == 0
     server = subprocess.Popen(
-        [sys.executable, "-m", "fprimepy.cli", "run", str(REF), "--serve", f"127.0.0.1:{port}", "--quiet", "--duration", "30"],
+        [
+            sys.executable,
+            "-m",
+            "fprimepy.cli",
+            "run",
+            str(REF),
+            "--serve",
+            f"127.0.0.1:{port}",
+            "--quiet",
+            "--duration",
+            "30",
+        ],
         cwd=tmp_path,
         env={**os.environ, "PYTHONPATH": str(ROOT)},
         stdout=subprocess.PIPE,
@@ -155,10 +174,21 @@ def test_cmd_cli_exit_status_is_the_response_code(tmp_path: Path, capsys: pytest
     assert server.returncode == 0
 
 
-def test_cmd_cli_without_a_server_is_a_failure(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_cmd_cli_without_a_server_is_a_failure(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     dictionary = tmp_path / "dict.json"
     assert main(["dict", str(REF), "-o", str(dictionary)]) == 0
     port = _free_port()
-    code = main(["cmd", "--connect", f"127.0.0.1:{port}", "--dictionary", str(dictionary), "cmdDisp.CMD_NO_OP"])
+    code = main(
+        [
+            "cmd",
+            "--connect",
+            f"127.0.0.1:{port}",
+            "--dictionary",
+            str(dictionary),
+            "cmdDisp.CMD_NO_OP",
+        ]
+    )
     assert code == 1
     assert f"cannot connect to 127.0.0.1:{port}" in capsys.readouterr().err

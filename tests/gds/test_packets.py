@@ -26,7 +26,9 @@ def test_event_packet_matches_the_reference_bytes() -> None:
 
 
 def test_time_tag_is_eleven_bytes_base_context_seconds_microseconds() -> None:
-    assert encode_time(Time(1, 2, base=3, context=4)) == bytes.fromhex("0003 04 00000001 00000002".replace(" ", ""))
+    assert encode_time(Time(1, 2, base=3, context=4)) == bytes.fromhex(
+        "0003 04 00000001 00000002".replace(" ", "")
+    )
 
 
 def test_packets_decode_to_what_was_encoded() -> None:

@@ -13,9 +13,33 @@ from fprimepy.gds.runlog import RunLog
 
 def _write_log(folder: Path) -> None:
     log = RunLog(folder)
-    log.event(EventRecord(0x101, "cmdDisp", "OpCodeDispatched", Severity.COMMAND, Time(1, 5), (0x1202, 5), "Opcode 1202 dispatched to port 5"))
-    log.event(EventRecord(0x1201, "counter", "CountSet", Severity.ACTIVITY_HI, Time(1, 9), (7,), "Count set to 7"))
-    log.event(EventRecord(0x103, "cmdDisp", "OpCodeError", Severity.WARNING_HI, Time(2, 0), (0x1011, CmdResponse.VALIDATION_ERROR), "Opcode 1011 completed with error VALIDATION_ERROR"))
+    log.event(
+        EventRecord(
+            0x101,
+            "cmdDisp",
+            "OpCodeDispatched",
+            Severity.COMMAND,
+            Time(1, 5),
+            (0x1202, 5),
+            "Opcode 1202 dispatched to port 5",
+        )
+    )
+    log.event(
+        EventRecord(
+            0x1201, "counter", "CountSet", Severity.ACTIVITY_HI, Time(1, 9), (7,), "Count set to 7"
+        )
+    )
+    log.event(
+        EventRecord(
+            0x103,
+            "cmdDisp",
+            "OpCodeError",
+            Severity.WARNING_HI,
+            Time(2, 0),
+            (0x1011, CmdResponse.VALIDATION_ERROR),
+            "Opcode 1011 completed with error VALIDATION_ERROR",
+        )
+    )
     log.telemetry(TlmRecord(0x1200, "counter", "Count", Time(1, 9), 7))
     log.telemetry(TlmRecord(0x1200, "counter", "Count", Time(3, 0), 8))
     log.command("counter.Counter_Set", [7], CmdResponse.OK, 1.0)

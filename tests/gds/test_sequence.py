@@ -34,12 +34,24 @@ def ref_dict() -> Dictionary:
 @pytest.mark.parametrize(
     ("line", "col", "message"),
     [
-        ("R00:00:01 cmdDisp.CMD_NOOP", 11, "unknown command 'cmdDisp.CMD_NOOP'; did you mean 'cmdDisp.CMD_NO_OP'?"),
+        (
+            "R00:00:01 cmdDisp.CMD_NOOP",
+            11,
+            "unknown command 'cmdDisp.CMD_NOOP'; did you mean 'cmdDisp.CMD_NO_OP'?",
+        ),
         ("T00:00:01 cmdDisp.CMD_NO_OP", 1, "bad time 'T00:00:01'"),
         ("R00:00:01 counter.Counter_Set", 30, "counter.Counter_Set takes 1 argument(s), got 0"),
         ("R00:00:01 counter.Counter_Set 1 2", 33, "takes 1 argument(s), got 2"),
-        ("R00:00:01 counter.Counter_Set -4", 31, "value (U32): input should be greater than or equal to 0"),
-        ("R0 signalGen.SignalGen_Settings 1 2 SQURE", 37, "type must be one of SINE, SQUARE, TRIANGLE, not 'SQURE'"),
+        (
+            "R00:00:01 counter.Counter_Set -4",
+            31,
+            "value (U32): input should be greater than or equal to 0",
+        ),
+        (
+            "R0 signalGen.SignalGen_Settings 1 2 SQURE",
+            37,
+            "type must be one of SINE, SQUARE, TRIANGLE, not 'SQURE'",
+        ),
         ('R0 cmdDisp.CMD_NO_OP_STRING "open', 29, "unterminated string"),
         ("R0", 3, "a time needs a command after it"),
     ],
@@ -119,7 +131,9 @@ def test_seq_cli_refuses_a_bad_file_and_sends_nothing(
     plan.write_text("R0 cmdDisp.CMD_NO_OP\nR1 counter.Counter_Set five\n")
     assert main(["seq", "run", str(plan), str(REF), "--virtual-time"]) == 2
     captured = capsys.readouterr()
-    assert captured.err.startswith(f"error: {plan}:2:24: value must be an integer (U32), not 'five'")
+    assert captured.err.startswith(
+        f"error: {plan}:2:24: value must be an integer (U32), not 'five'"
+    )
     assert "cmdDisp.CMD_NO_OP: OK" not in captured.out
 
 

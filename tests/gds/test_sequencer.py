@@ -66,5 +66,10 @@ async def test_cs_cancel_stops_a_running_sequence(tmp_path: Path) -> None:
         await clock.advance(20)
         assert await dep.command("cmdSeq.CS_CANCEL") is CmdResponse.EXECUTION_ERROR
     names = [e.name for e in seen if e.instance == "cmdSeq"]
-    assert names == ["CS_SequenceLoaded", "CS_SequenceBusy", "CS_SequenceCanceled", "CS_NoSequenceActive"]
+    assert names == [
+        "CS_SequenceLoaded",
+        "CS_SequenceBusy",
+        "CS_SequenceCanceled",
+        "CS_NoSequenceActive",
+    ]
     assert not any(e.name == "NoOpReceived" for e in seen)

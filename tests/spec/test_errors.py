@@ -174,3 +174,9 @@ def test_obstacle_is_not_a_region_the_robot_can_be_in(tmp_path: Path) -> None:
     assert info.value.message == (
         "'wall1' is an obstacle or the boundary of the map, not a region the robot can be in"
     )
+
+
+def test_slurp_words_get_a_structured_english_hint(make_project: Callable[[str], Path]) -> None:
+    error = _error(make_project, "Avoid r1\n")
+    assert _where(error) == (3, 7)
+    assert error.message.endswith("('Avoid' is not structured English: write 'always not X')")

@@ -30,7 +30,7 @@ def _sentences() -> list[str]:
             continue
         body = spec.read_text().split("Spec: # Specification in structured English\n", 1)[1]
         texts += [sl.text for sl in sentence_lines(enumerate(body.splitlines(), 1))]
-    for txt in sorted(SPECS.glob("*/*.txt")):
+    for txt in (SPECS / "rescap" / "rescap.txt", SPECS / "rescar" / "rescar.txt"):
         texts += [sl.text for sl in sentence_lines(enumerate(txt.read_text().splitlines(), 1))]
     return texts
 

@@ -207,3 +207,12 @@ def test_unused_propositions_are_reported() -> None:
     assert compiled.warnings == (
         "u.txt: warning: these propositions seem to be unused: person, fire, pick_up, carrying",
     )
+
+
+def test_liveness_mixing_sensors_and_robot_follows_the_first_and_warns() -> None:
+    compiled = compile_text("Infinitely often person or radio", file="m.txt")
+    assert [p for p, _ in sentence_conjuncts(compiled)] == ["env_liveness"]
+    assert compiled.warnings[0] == (
+        "m.txt:1:18: warning: this goal mixes sensor and robot propositions; it is an environment "
+        "goal because 'person' comes first (as in LTLMoP)"
+    )

@@ -10,8 +10,17 @@ from fprimepy.spec import compile_path, load_project
 from tests.spec.speckit import reference, sentence_conjuncts
 
 SPECS = Path(__file__).resolve().parents[2] / "specs"
-MISSIONS = ("rescap", "rescar", "alarm", "landmine")
-PROJECTS = sorted(p for m in MISSIONS for p in (SPECS / m).glob("*.yaml") if p.name != "map.yaml")
+PROJECTS = [
+    SPECS / name
+    for name in (
+        "rescap/rescap.yaml",
+        "rescar/rescar.yaml",
+        "alarm/alarm.yaml",
+        "alarm/patrol.yaml",
+        "landmine/landmine.yaml",
+        "landmine/clearer.yaml",
+    )
+]
 
 THESIS_SENTENCES = [
     "Env starts with false;",

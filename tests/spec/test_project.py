@@ -219,3 +219,29 @@ def test_environment_cannot_constrain_the_next_robot_value(tmp_path: Path) -> No
     path.write_text("inputs: [req]\noutputs: [grant]\nenv_safety: [\"grant' -> req'\"]\n")
     with pytest.raises(InputError, match="cannot constrain the robot's next value"):
         compile_path(str(path))
+
+
+def test_project_renders_with_rich() -> None:
+    import io
+
+    from rich.console import Console
+    from rich.pretty import Pretty
+
+    console = Console(file=io.StringIO(), width=100, color_system=None)
+    console.print(
+        Pretty(load_project(Path(__file__).parents[2] / "specs" / "rescap" / "rescap.yaml"))
+    )
+    text = console.file.getvalue()  # type: ignore[attr-defined]
+    assert text.startswith("Project(\n    'rescap',\n    sensors=('enemy', 'ground_casualty'),")
+    assert "'attack (async_uninterruptible)'" in text
+    assert "sentences=11," in text
+
+
+def test_missing_specification_file_is_an_error_at_its_key(tmp_path: Path) -> None:
+    path = tmp_path / "p.yaml"
+    path.write_text("name: demo\nsensors: [a]\nspecification: nothere.txt\n")
+    with pytest.raises(InputError) as info:
+        load_project(path)
+    assert info.value.message == "no such specification file 'nothere.txt'"
+    assert info.value.location is not None
+    assert (info.value.location.line, info.value.location.col) == (3, 16)

@@ -78,3 +78,13 @@ def test_no_spec_is_bad_input() -> None:
 
 def test_explain_of_a_realizable_spec_has_nothing_to_replay() -> None:
     assert main(["synth", "explain", str(GRID)]) == 0
+
+
+def test_explicit_strategy_past_max_states_exits_1_and_suggests_symbolic(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    dump = tmp_path / "grid.bdd.json"
+    args = ["synth", "--slugsin", str(GRID), "--max-states", "5", "--symbolic", str(dump)]
+    assert main(args) == 1
+    assert "more than 5 states: keep it symbolic with --symbolic FILE" in capsys.readouterr().err
+    assert dump.with_suffix(".vars.json").exists()

@@ -1,0 +1,24 @@
+"""Components of the built-in simulator: Start, Move, the actions and the robots' stepping."""
+
+from components.sim.actions import (
+    BEHAVIOURS,
+    Behaviour,
+    SimInterruptibleAction,
+    SimSyncAction,
+    SimUninterruptibleAction,
+    make_behaviour,
+)
+from components.sim.motion import SimMove, SimStart
+from components.sim.robot import SimRobot
+
+__all__ = (
+    "BEHAVIOURS",
+    "Behaviour",
+    "SimInterruptibleAction",
+    "SimMove",
+    "SimRobot",
+    "SimStart",
+    "SimSyncAction",
+    "SimUninterruptibleAction",
+    "make_behaviour",
+)

@@ -1,0 +1,63 @@
+"""Simulated Start (take-off) and Move (fly or drive to a piece) for the built-in simulator."""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any
+
+from components.mission import MoveAction, StartAction
+from fprimepy.sim import Quadrotor, World
+
+__all__ = ("SimMove", "SimStart")
+
+
+class SimStart(StartAction):
+    """Take-off: a quadrotor climbs to its cruise altitude; a ground vehicle waits ``duration``."""
+
+    def __init__(
+        self, name: str, *, world: World, vehicle: str, duration: float = 1.0, **kwargs: Any
+    ) -> None:
+        super().__init__(name, duration=duration, **kwargs)
+        self.world = world
+        self.vehicle = world.vehicle(vehicle)
+
+    async def perform(self) -> None:
+        if isinstance(self.vehicle, Quadrotor):
+            await self.vehicle.take_off()
+        else:
+            await self.clock.sleep(self.duration)
+
+
+class SimMove(MoveAction):
+    """Moves the vehicle to the point of a piece along the shortest route of allowed pieces.
+
+    Staying where the vehicle is (the target is the piece it arrived at last) stops it and holds
+    the position for ``stay_time`` seconds. While an action holds the vehicle (a rescue car's
+    ``any_region`` trip) the move waits for it to be released. A new target cancels the trip in
+    progress; the next one starts from wherever the vehicle is.
+    """
+
+    def __init__(
+        self, name: str, *, world: World, vehicle: str, stay_time: float = 2.0, **kwargs: Any
+    ) -> None:
+        kwargs.setdefault("region", world.vehicle(vehicle).piece)
+        super().__init__(name, stay_time=stay_time, **kwargs)
+        self.world = world
+        self.vehicle = world.vehicle(vehicle)
+        self.route: list[tuple[float, float]] = []
+
+    async def travel(self, region: str) -> None:
+        v = self.vehicle
+        try:
+            if v.held_by is not None:
+                await v.released()
+            if region == self.region and v.piece == region:
+                v.halt()
+                await self.clock.sleep(self.stay_time)
+                return
+            self.route = v.go_to_piece(region)
+            await v.arrival()
+        except asyncio.CancelledError:
+            if not self._moving and v.held_by is None:
+                v.halt()  # stopped (not retargeted): stop where it is
+            raise

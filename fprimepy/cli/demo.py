@@ -1,0 +1,63 @@
+"""``fprimepy demo NAME [--out DIR]``: one of the thesis's missions end to end in the simulator."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+__all__ = ("register",)
+
+_NAMES = ("rescap", "rescap-rescar", "alarm", "landmine")
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser(
+        "demo",
+        help="run a thesis mission end to end: synthesis, generation, simulation, pictures",
+        description="Demos: rescap (example 4-1, §5.2), rescap-rescar (example 5-1, §5.3), "
+        "alarm (example 4-2), landmine (example 4-3).",
+    )
+    p.add_argument("name", metavar="NAME", help=f"one of: {', '.join(_NAMES)}")
+    p.add_argument("--out", default=None, metavar="DIR", help="output folder (default: demo-NAME)")
+    p.add_argument("--no-gif", action="store_true", help="do not draw the animated GIF")
+    p.add_argument("--all-events", action="store_true", help="also print diagnostic events")
+    p.add_argument("--quiet", action="store_true", help="do not print the event log")
+    p.set_defaults(func=_demo)
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from fprimepy.console import event_text
+    from fprimepy.core.fw import EventRecord, Severity
+    from fprimepy.sim.demos import run_demo
+
+    console = Console(highlight=False, soft_wrap=True)
+    out = Path(args.out or f"demo-{args.name}")
+
+    def show(record: EventRecord) -> None:
+        if args.quiet:
+            return
+        if not args.all_events and (
+            record.severity == Severity.DIAGNOSTIC or record.name == "OpCodeRegistered"
+        ):
+            return
+        console.print(event_text(record))
+
+    result = run_demo(
+        args.name,
+        out,
+        on_event=show,
+        log=lambda m: console.print(f"[dim]{m}[/dim]"),
+        gif=not args.no_gif,
+    )
+    speedup = result.simulated / result.wall if result.wall > 0 else float("inf")
+    console.print(
+        f"[bold]{args.name}[/bold]: {result.simulated:.1f} s simulated in {result.wall:.2f} s "
+        f"({speedup:.0f}x real time), {len(result.events)} events"
+    )
+    for what, path in result.files.items():
+        console.print(f"  {what:<28} {path}")
+    if result.world.photos:
+        console.print(f"  {'photos':<28} {len(result.world.photos)} in {out / 'photos'}")
+    return 0

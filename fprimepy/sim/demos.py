@@ -1,0 +1,123 @@
+"""The thesis's missions as ready-made demonstrations: specification -> strategy -> deployment -> run.
+
+=================  ==================================================================
+``rescap``         example 4-1, simulated as in §5.2: the drone patrols, attacks an
+                   enemy, photographs a casualty (figure 5-9's log)
+``rescap-rescar``  example 5-1 (§5.3): ResCap wakes the rescue car ResCar, which
+                   drives to ResCap's region and back to ``left``
+``alarm``          example 4-2: patrol drone A wakes alarm robot B at the post
+``landmine``       example 4-3: drone R1 sends the clearer R2 to the mine's region
+=================  ==================================================================
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from fprimepy.core.fw import EventRecord
+from fprimepy.errors import InputError
+from fprimepy.sim.runner import SimulationResult, prepare, simulate
+from fprimepy.sim.scenario import load_scenario
+
+__all__ = ("DEMOS", "SPECS", "Demo", "run_demo")
+
+#: the repository's mission folder
+SPECS = Path(__file__).resolve().parent.parent.parent / "specs"
+
+
+@dataclass(frozen=True)
+class Demo:
+    name: str
+    spec: str  # a project file, or a team file of several robots (relative to specs/)
+    scenario: str
+    title: str
+    about: str
+
+    @property
+    def spec_path(self) -> Path:
+        return SPECS / self.spec
+
+    @property
+    def scenario_path(self) -> Path:
+        return SPECS / self.scenario
+
+
+DEMOS: dict[str, Demo] = {
+    d.name: d
+    for d in (
+        Demo(
+            "rescap",
+            "rescap/rescap.yaml",
+            "rescap/scenario.yaml",
+            "ResCap",
+            "thesis example 4-1 / §5.2: patrol, attack an enemy, photograph a casualty",
+        ),
+        Demo(
+            "rescap-rescar",
+            "rescap-rescar/team.yaml",
+            "rescap-rescar/scenario.yaml",
+            "ResCap + ResCar",
+            "thesis example 5-1 / §5.3: ResCar fetches the casualty ResCap found",
+        ),
+        Demo(
+            "alarm",
+            "alarm/team.yaml",
+            "alarm/scenario.yaml",
+            "Patrol + Alarm",
+            "thesis example 4-2: the patrol drone wakes the alarm robot",
+        ),
+        Demo(
+            "landmine",
+            "landmine/team.yaml",
+            "landmine/scenario.yaml",
+            "Landmine + Clearer",
+            "thesis example 4-3: the mine detector sends the clearer to the mine",
+        ),
+    )
+}
+
+
+def run_demo(
+    name: str,
+    out: Path,
+    *,
+    on_event: Callable[[EventRecord], None] | None = None,
+    log: Callable[[str], None] = lambda _: None,
+    trajectories: bool = True,
+    gif: bool = True,
+    strategy: bool = True,
+    frame_step: float = 1.0,
+) -> SimulationResult:
+    """Synthesize, generate (into ``out/deployment``) and simulate demo ``name``; files go to ``out``.
+
+    Raises:
+        InputError: an unknown demo name (with the closest one), or any error of the pipeline.
+    """
+    from fprimepy.codegen import generate, generate_team, is_team_file
+
+    demo = DEMOS.get(name)
+    if demo is None:
+        import difflib
+
+        close = difflib.get_close_matches(name, list(DEMOS), n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise InputError(f"unknown demo {name!r}{hint} (demos: {', '.join(DEMOS)})")
+    scenario = load_scenario(demo.scenario_path)
+    folder = out / "deployment"
+    if is_team_file(demo.spec_path):
+        generate_team(demo.spec_path, folder, autostart=1.0, log=log)
+    else:
+        generate(demo.spec_path, folder, title=demo.title, autostart=1.0, log=log)
+    log(f"deployment generated in {folder}")
+    sim = prepare(folder, scenario, out)
+    return simulate(
+        sim,
+        on_event=on_event,
+        trajectories=trajectories,
+        gif=gif,
+        strategy=strategy,
+        frame_step=frame_step,
+        title=demo.title,
+    )

@@ -1,0 +1,441 @@
+"""Running a generated deployment in the built-in simulator.
+
+:func:`prepare` reads a deployment made by ``fprimepy generate`` (its manifest, each mission's
+configuration and strategy), builds the :class:`~fprimepy.sim.World` with one vehicle per robot at
+the place its strategy starts, and writes ``simulation.yaml`` beside ``topology.yaml``: the same
+topology with the Start, Move and action components replaced by the simulator's
+(``components.sim``) and one stepping component ``<robot>Sim`` per robot. The world reaches the
+components as init arguments (``Deployment(overrides=...)``).
+
+:func:`simulate` runs it on the virtual clock (as fast as the machine allows, in event order),
+applies the scenario's timeline through ``envManager.SET_ENV``, pauses the robots at the end
+(``simManager.PAUSE``, the log's ``STOP_RECV``), and draws the pictures.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from fprimepy.codegen.manifest import Manifest
+from fprimepy.core.fw import EventRecord
+from fprimepy.errors import InputError, Location
+from fprimepy.logic import Automaton
+from fprimepy.maps import Decomposition
+from fprimepy.sim.scenario import RobotSetup, Scenario
+from fprimepy.sim.vehicles import GroundVehicle, Quadrotor, Vehicle
+from fprimepy.sim.world import EnvChange, World
+
+__all__ = (
+    "DEFAULT_BEHAVIOURS",
+    "Robot",
+    "Simulation",
+    "SimulationResult",
+    "prepare",
+    "robots_of",
+    "simulate",
+)
+
+#: what an action does in the simulator when the scenario does not say (by action name)
+DEFAULT_BEHAVIOURS: dict[str, Any] = {
+    "attack": {"do": "descend", "altitude": 5.0},
+    "attack_over": "climb",
+    "take_photo": "photo",
+    "any_region": "fetch",
+    "alarm": "alarm",
+}
+_KIND_CLASS = {
+    "sync": "components.sim.SimSyncAction",
+    "async_interruptible": "components.sim.SimInterruptibleAction",
+    "async_uninterruptible": "components.sim.SimUninterruptibleAction",
+}
+#: events marked on the map where the robot was when they happened
+_MARKED = {
+    "ENV_UPDATE": "env",
+    "ACTIONFINISHED": "done",
+    "SIGNAL_SENT": "signal",
+    "STARTFINISHED": "start",
+}
+
+
+@dataclass(frozen=True)
+class Robot:
+    """One robot of a generated deployment."""
+
+    name: str  # the mission's package, e.g. rescap
+    title: str  # as in the log, e.g. ResCap
+    sensors: tuple[str, ...]
+    actions: tuple[tuple[str, str], ...]  # (name, kind)
+    decomposition: Decomposition
+    automaton: Automaton
+    initial_piece: str
+
+    @property
+    def prefix(self) -> str:
+        return self.title[0].lower() + self.title[1:]
+
+
+def robots_of(folder: Path) -> list[Robot]:
+    """The robots of the deployment in ``folder``, in the manifest's order.
+
+    Raises:
+        InputError: if ``folder`` is not a generated deployment, or a mission has no map.
+    """
+    from fprimepy.spec import compile_path
+    from fprimepy.synth.formats import read_automaton
+
+    manifest = Manifest.read(folder)
+    if manifest is None or not manifest.missions:
+        raise InputError(
+            f"{folder} is not a generated deployment (run fprimepy generate)", Location(str(folder))
+        )
+    robots = []
+    for entry in manifest.missions:
+        config_dir = folder / entry.name / "config"
+        config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
+        compiled = compile_path(Path(entry.spec))
+        if compiled.decomposition is None:
+            raise InputError(
+                f"mission {entry.title} has no map; the simulator needs one", Location(entry.spec)
+            )
+        aut = read_automaton(config_dir / "strategy.json", env_vars=config["sensors"])
+        first = _initial_state(aut, dict.fromkeys(config["sensors"], False))
+        piece = aut.region(first) if first is not None else None
+        if piece is None:
+            raise InputError(
+                f"mission {entry.title}: the strategy has no initial state in a region",
+                Location(entry.spec),
+            )
+        robots.append(
+            Robot(
+                entry.name,
+                entry.title,
+                tuple(config["sensors"]),
+                tuple((a, config["kinds"][a]) for a in config["actions"]),
+                compiled.decomposition,
+                aut,
+                piece,
+            )
+        )
+    return robots
+
+
+def _initial_state(aut: Automaton, sensed: dict[str, bool]) -> int | None:
+    """The state the executor starts in: the lowest-numbered initial state matching the sensors
+    (as ``components.mission.strategy.initial_state``)."""
+    for sid in sorted(aut.initial or tuple(aut.states)):
+        inputs = aut.states[sid].inputs
+        if all(
+            inputs.get(name, False) == value for name, value in sensed.items() if name in inputs
+        ):
+            return sid
+    return None
+
+
+@dataclass
+class Simulation:
+    """A deployment ready to run in the simulator."""
+
+    folder: Path
+    topology_path: Path
+    world: World
+    robots: list[Robot]
+    overrides: dict[str, dict[str, Any]]
+    scenario: Scenario
+
+
+def _vehicle(robot: Robot, setup: RobotSetup, scenario: Scenario) -> Vehicle:
+    for region in setup.avoid:
+        if region not in robot.decomposition.mapping:
+            import difflib
+
+            close = difflib.get_close_matches(region, list(robot.decomposition.mapping), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise InputError(
+                f"robot {robot.title}: unknown region {region!r} to avoid{hint}",
+                Location(scenario.source),
+            )
+    start = robot.decomposition.piece(robot.initial_piece).point
+    if setup.vehicle == "quadrotor":
+        return Quadrotor(
+            robot.title,
+            robot.decomposition,
+            start=start,
+            speed=setup.speed,
+            avoid=setup.avoid,
+            altitude=setup.altitude,
+            climb_rate=setup.climb_rate,
+        )
+    return GroundVehicle(
+        robot.title, robot.decomposition, start=start, speed=setup.speed, avoid=setup.avoid
+    )
+
+
+def _check_scenario(scenario: Scenario, robots: list[Robot]) -> None:
+    import difflib
+
+    titles = [r.title for r in robots]
+    for title in scenario.robots:
+        if title not in titles:
+            close = difflib.get_close_matches(title, titles, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise InputError(
+                f"unknown robot {title!r} in the scenario{hint}", Location(scenario.source)
+            )
+    sensors = sorted({s for r in robots for s in r.sensors})
+    for step in scenario.timeline:
+        for name, _ in step.set:
+            if name not in sensors:
+                close = difflib.get_close_matches(name, sensors, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise InputError(
+                    f"unknown sensor {name!r}{hint}", Location(scenario.source, step.line)
+                )
+    for robot in robots:
+        known = [a for a, _ in robot.actions]
+        for action in scenario.robot(robot.title).actions:
+            if action not in known:
+                close = difflib.get_close_matches(str(action), known, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise InputError(
+                    f"robot {robot.title} has no action {action!r}{hint}", Location(scenario.source)
+                )
+
+
+def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
+    """Build the world and write ``folder/simulation.yaml`` (see the module's text).
+
+    Raises:
+        InputError: a scenario that names unknown robots, sensors, actions or regions. (An unknown
+            action behaviour, or one that does not fit the action's kind, is refused when the
+            deployment is built, by the action component.)
+    """
+    robots = robots_of(folder)
+    _check_scenario(scenario, robots)
+    world = World(robots[0].decomposition, out_dir=out)
+    for robot in robots:
+        world.add(_vehicle(robot, scenario.robot(robot.title), scenario))
+    # the input is good: now the disk
+    out.mkdir(parents=True, exist_ok=True)
+    for log in ("events.jsonl", "telemetry.jsonl"):  # the loggers append
+        (out / log).unlink(missing_ok=True)
+    for old in (out / "photos").glob("*.png") if (out / "photos").is_dir() else ():
+        old.unlink()
+    raw = yaml.safe_load((folder / "topology.yaml").read_text(encoding="utf-8"))
+    instances: dict[str, Any] = raw["instances"]
+    overrides: dict[str, dict[str, Any]] = {}
+    for robot in robots:
+        setup = scenario.robot(robot.title)
+        p, common = robot.prefix, {"world": world, "vehicle": robot.title}
+        instances[f"{p}Start"]["class"] = "components.sim.SimStart"
+        instances[f"{p}Move"]["class"] = "components.sim.SimMove"
+        base = int(instances[f"{p}Controller"]["base_id"])
+        instances[f"{p}Sim"] = {"class": "components.sim.SimRobot", "base_id": base + 0x800}
+        overrides[f"{p}Start"] = dict(common)
+        overrides[f"{p}Move"] = {
+            **common,
+            "region": robot.initial_piece,
+            "stay_time": setup.stay_time,
+        }
+        overrides[f"{p}Sim"] = dict(common)
+        for action, kind in robot.actions:
+            spec = setup.actions.get(action, DEFAULT_BEHAVIOURS.get(action, "mark"))
+            instances[f"{p}_{action}"]["class"] = _KIND_CLASS[kind]
+            # the component checks that the behaviour exists and fits the action's kind
+            overrides[f"{p}_{action}"] = {**common, "behaviour": spec}
+    overrides["eventLogger"] = {"log_dir": str(out)}
+    overrides["tlmStore"] = {"log_dir": str(out)}
+    text = "# Written by `fprimepy demo`: topology.yaml with the built-in simulator's components.\n"
+    text += yaml.safe_dump(raw, sort_keys=False, width=120)
+    path = folder / "simulation.yaml"
+    path.write_text(text, encoding="utf-8")
+    return Simulation(folder, path, world, robots, overrides, scenario)
+
+
+@dataclass
+class SimulationResult:
+    """What a run produced: its events, the world's record, the files written, the timings."""
+
+    world: World
+    robots: list[Robot]
+    events: list[EventRecord] = field(default_factory=list)
+    files: dict[str, Path] = field(default_factory=dict)
+    simulated: float = 0.0
+    wall: float = 0.0
+
+    def events_named(self, name: str, instance: str | None = None) -> list[EventRecord]:
+        return [
+            e
+            for e in self.events
+            if e.name == name and (instance is None or e.instance == instance)
+        ]
+
+
+def _robot_of(instance: str, robots: list[Robot]) -> Robot | None:
+    best = None
+    for robot in robots:
+        p = robot.prefix
+        own = instance.startswith(p) and (len(instance) == len(p) or not instance[len(p)].islower())
+        if own and (best is None or len(p) > len(best.prefix)):
+            best = robot
+    return best
+
+
+def _label(record: EventRecord, robot: Robot) -> str:
+    """A short text for a mark: ``senses enemy = 1``, ``attack finished``, ``signal ...``."""
+    if record.name == "ENV_UPDATE":
+        _, sensor, value = record.args
+        return f"senses {sensor} = {int(value)}"
+    if record.name == "ACTIONFINISHED":
+        return f"{record.args[1]} finished"
+    if record.name == "SIGNAL_SENT":
+        _, name, value, region = record.args
+        return f"signal {name} = {int(value)}" + (f" ({region})" if region else "")
+    return record.text.replace(">> ", "").replace(f"[{robot.title}] ", "").rstrip(".")
+
+
+def _fresh_imports(sim: Simulation) -> None:
+    """Make this deployment's generated modules the ones imported.
+
+    Generated deployments all have a ``global_control`` module and name their mission packages
+    after the missions (``rescap``); a second deployment loaded in the same process would get the
+    first one's modules from ``sys.modules``. Forget them, and put this folder first on the path.
+    """
+    import sys
+
+    names = ("global_control", *(r.name for r in sim.robots))
+    for module in list(sys.modules):
+        if any(module == n or module.startswith(f"{n}.") for n in names):
+            del sys.modules[module]
+    folder = str(sim.topology_path.resolve().parent)
+    while folder in sys.path:
+        sys.path.remove(folder)
+    sys.path.insert(0, folder)
+
+
+async def _run(
+    sim: Simulation, on_event: Callable[[EventRecord], None] | None, events: list[EventRecord]
+) -> float:
+    from fprimepy.core.clock import VirtualClock
+    from fprimepy.topology import Deployment, load_topology
+
+    _fresh_imports(sim)
+    topology = load_topology(sim.topology_path)
+    deployment = Deployment(topology, clock=VirtualClock(autojump=True), overrides=sim.overrides)
+    world, robots = sim.world, sim.robots
+    clock = deployment.clock
+
+    def listen(record: EventRecord) -> None:
+        events.append(record)
+        robot = _robot_of(record.instance, robots)
+        if robot is not None:
+            now = clock.now()
+            if record.name == "ENV_UPDATE":
+                _, sensor, value = record.args
+                world.env.append(EnvChange(now, robot.title, str(sensor), bool(value)))
+            kind = _MARKED.get(record.name)
+            if kind is not None:
+                world.mark(now, robot.title, kind, _label(record, robot))
+        if on_event is not None:
+            on_event(record)
+
+    deployment.on_event(listen)
+    async with deployment.running():
+        for step in sim.scenario.timeline:
+            await clock.sleep_until(step.at)
+            for sensor, value in step.set:
+                for robot in robots:  # known at once to the actions of this very step (a photo)
+                    if sensor in robot.sensors:
+                        world.env.append(EnvChange(clock.now(), robot.title, sensor, value))
+                await deployment.command("envManager.SET_ENV", [sensor, value])
+        await clock.sleep_until(sim.scenario.duration)
+        await deployment.command("simManager.PAUSE")
+        await clock.sleep(0.1)
+        return clock.now()
+
+
+def simulate(
+    sim: Simulation,
+    *,
+    on_event: Callable[[EventRecord], None] | None = None,
+    trajectories: bool = True,
+    gif: bool = True,
+    strategy: bool = True,
+    frame_step: float = 1.0,
+    title: str = "",
+) -> SimulationResult:
+    """Run the simulation to the scenario's end and write its record into the world's folder.
+
+    Always ``events.jsonl`` and ``telemetry.jsonl`` (the loggers') and ``trajectories.json``
+    (every sample); with
+    ``trajectories`` the trajectory plot, with ``gif`` the animation, with ``strategy`` each
+    robot's strategy as DOT and PNG.
+    """
+    result = SimulationResult(sim.world, sim.robots)
+    started = time.perf_counter()
+    result.simulated = asyncio.run(_run(sim, on_event, result.events))
+    result.wall = time.perf_counter() - started
+    out = sim.world.out_dir or sim.folder
+    result.files["events"] = out / "events.jsonl"
+    result.files["telemetry"] = out / "telemetry.jsonl"
+    result.files["samples"] = write_samples(sim.world, out / "trajectories.json")
+    name = title or " + ".join(r.title for r in sim.robots)
+    if trajectories:
+        from fprimepy.sim.render import render_trajectories
+
+        result.files["trajectories"] = render_trajectories(
+            sim.world, out / "trajectories.png", title=name
+        )
+    if gif:
+        from fprimepy.sim.render import render_animation
+
+        result.files["animation"] = render_animation(
+            sim.world, out / "run.gif", frame_step=frame_step, title=name
+        )
+    if strategy:
+        from fprimepy.sim.strategy_picture import write_strategy_pictures
+
+        for robot in sim.robots:
+            points = {p.name: p.point for p in robot.decomposition.pieces}
+            dot, png = write_strategy_pictures(robot.automaton, out, robot.title, points)
+            result.files[f"strategy {robot.title} (dot)"] = dot
+            result.files[f"strategy {robot.title}"] = png
+    return result
+
+
+def write_samples(world: World, path: Path) -> Path:
+    """Every vehicle's trajectory samples and the marks, as JSON (for other tools)."""
+    data = {
+        "vehicles": {
+            name: {
+                "kind": v.kind,
+                "avoid": list(v.avoid),
+                "samples": [
+                    [
+                        round(s.t, 3),
+                        round(s.x, 2),
+                        round(s.y, 2),
+                        round(s.z, 2),
+                        s.piece,
+                        list(s.actions),
+                    ]
+                    for s in v.samples
+                ],
+            }
+            for name, v in world.vehicles.items()
+        },
+        "marks": [vars(m) for m in world.marks],
+        "photos": [{"t": p.t, "vehicle": p.vehicle, "path": str(p.path)} for p in world.photos],
+    }
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(data) + "\n", encoding="utf-8")
+    tmp.replace(path)
+    return path

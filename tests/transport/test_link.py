@@ -1,0 +1,127 @@
+"""Two nodes in one process, each with its own Zenoh session on loopback."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import pytest
+
+from fprimepy.transport import PeerUnavailableError, RemoteCallError
+from tests.transport.conftest import event_texts, until
+
+
+async def test_sync_call_returns_the_remote_handlers_result(node: Any) -> None:
+    async with node("b"), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        assert a["client"].addOut(2, 3) == 5
+
+
+async def test_remote_handler_exception_is_a_clear_error_not_an_empty_reply(node: Any) -> None:
+    async with node("b"), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        with pytest.raises(
+            RemoteCallError,
+            match=r"server\.addIn\[0\] on node b: ZeroDivisionError: b must not be 0",
+        ):
+            a["client"].addOut(1, 0)
+
+
+async def test_sync_call_back_into_the_calling_node_does_not_deadlock(node: Any) -> None:
+    async with node("b"), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        assert a["client"].addOut(-4, 10) == 15  # server asks helper (node a) for 4 + 1
+        assert a["helper"].echoed == [4]
+
+
+async def test_sync_call_to_an_absent_peer_fails_at_once_with_the_port_and_node(
+    node: Any,
+) -> None:
+    async with node("a", timeout=1.0) as (a, _):
+        start = time.monotonic()
+        with pytest.raises(
+            PeerUnavailableError, match=r"server\.addIn\[0\] is on node b, which is not reachable"
+        ):
+            a["client"].addOut(1, 2)
+        assert time.monotonic() - start < 1.0
+
+
+async def test_async_messages_arrive_in_order(node: Any) -> None:
+    async with node("b") as (b, _), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        for i in range(3):
+            a["client"].countOut[0](i)
+        await until(lambda: b["server"].counts == [0, 1, 2])
+
+
+async def test_queue_full_on_arrival_applies_the_receiving_ports_drop_policy(node: Any) -> None:
+    async with node("b") as (b, _), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        for i in range(200):
+            a["client"].countOut[0](i)
+        server = b["server"]
+
+        def settled() -> bool:
+            stats = server.statistics()
+            return stats.depth == 0 and len(server.counts) + stats.dropped == 200
+
+        await until(settled)
+        assert server.statistics().dropped > 0
+        assert server.counts == sorted(server.counts)
+
+
+async def test_queue_full_on_arrival_of_an_assert_port_is_counted_and_reported(
+    node: Any,
+) -> None:
+    async with node("b") as (b, b_link), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        for i in range(50):
+            a["client"].countOut[1](i)
+        await until(lambda: len(b["server"].strict) + b_link.rejected == 50)
+        assert b_link.rejected > 0
+        [text, *_] = event_texts(b, "QUEUE_FULL_ON_ARRIVAL")
+        assert text.startswith("[b] a message on client.countOut[1] met a full queue on arrival")
+
+
+async def test_messages_sent_while_the_peer_is_away_are_delivered_when_it_returns(
+    node: Any,
+) -> None:
+    async with node("a") as (a, link):
+        for i in range(3):
+            a["client"].countOut[0](i)
+        assert link.statistics().held == 3
+        async with node("b") as (b, _):
+            await until(lambda: b["server"].counts == [0, 1, 2])
+            assert "[b] node a is present" in event_texts(b, "PEER_UP")
+        assert "[a] node b is present" in event_texts(a, "PEER_UP")
+        assert event_texts(a, "MESSAGES_DELIVERED") == [
+            "[a] 3 message(s) on client.countOut[0] held while node b was away, delivered"
+        ]
+
+
+async def test_drop_policy_counts_messages_sent_while_the_peer_is_away(node: Any) -> None:
+    async with node("a", offline={"client.countOut[0]": "drop"}) as (a, link):
+        for i in range(3):
+            a["client"].countOut[0](i)
+        assert link.statistics().dropped == 3
+        async with node("b") as (b, _):
+            await until(lambda: bool(event_texts(a, "MESSAGES_DROPPED")))
+            a["client"].countOut[0](7)
+            await until(lambda: b["server"].counts == [7])
+        assert event_texts(a, "MESSAGES_DROPPED") == [
+            "[a] 3 message(s) on client.countOut[0] were dropped while node b was away"
+        ]
+
+
+async def test_a_peer_that_leaves_and_returns_produces_events_on_both_sides(node: Any) -> None:
+    async with node("a") as (a, link):
+        async with node("b") as (b, _):
+            assert await link.wait_for_peers(5.0)
+        await until(lambda: "[a] node b went away" in event_texts(a, "PEER_LOST"))
+        with pytest.raises(PeerUnavailableError):
+            a["client"].addOut(1, 2)
+        async with node("b") as (b, _):
+            assert await link.wait_for_peers(5.0)
+            assert a["client"].addOut(1, 2) == 3
+            await until(lambda: "[b] node a is present" in event_texts(b, "PEER_UP"))
+        assert event_texts(a, "PEER_UP") == ["[a] node b is present"] * 2

@@ -1,0 +1,158 @@
+"""The ResCap + ResCar mission split over three ``fprimepy run --node`` processes on 127.0.0.1."""
+
+from __future__ import annotations
+
+import asyncio
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+
+from fprimepy.core.clock import VirtualClock
+from fprimepy.core.fw import EventRecord
+from fprimepy.topology import Deployment, load_topology
+from tests.transport.conftest import free_port
+from tests.transport.nodes import NodeProcess, processes
+
+WATCHED = ("SIGNAL_SENT", "ENV_UPDATE")
+LINE = re.compile(r"^\S+ \S+\s+(\w+)\.(\w+): (.*)$")
+
+
+def _strip(text: str) -> str:
+    return re.sub(r" \(region [^)]*\)", "", text)
+
+
+def by_instance(events: list[tuple[str, str, str]]) -> dict[str, list[str]]:
+    result: dict[str, list[str]] = {}
+    for instance, name, text in events:
+        if name in WATCHED:
+            result.setdefault(instance, []).append(f"{name}: {_strip(text)}")
+    return result
+
+
+def in_one_process(topology: Path) -> dict[str, list[str]]:
+    seen: list[tuple[str, str, str]] = []
+
+    async def main() -> None:
+        dep = Deployment(load_topology(topology), clock=VirtualClock(autojump=True))
+
+        def keep(r: EventRecord) -> None:
+            seen.append((r.instance, r.name, r.text))
+
+        dep.on_event(keep)
+        async with dep.running():
+            await dep.clock.sleep(3.0)
+            await dep.command("envManager.SET_ENV", ["ground_casualty", True])
+            await dep.clock.sleep(5.0)
+
+    asyncio.run(main())
+    return by_instance(seen)
+
+
+def events_of(node: NodeProcess) -> list[tuple[str, str, str]]:
+    return [m.groups() for m in map(LINE.match, node.lines) if m is not None]  # type: ignore[misc]
+
+
+def start_nodes(
+    team: Path, started: list[NodeProcess]
+) -> tuple[dict[str, NodeProcess], dict[str, int]]:
+    ports = {n: free_port() for n in ("ground", "rescap", "rescar", "serve")}
+    nodes = {}
+    for name in ("ground", "rescap", "rescar"):
+        nodes[name] = node_process(team, name, ports)
+        started.append(nodes[name])
+    return nodes, ports
+
+
+def node_process(team: Path, name: str, ports: dict[str, int]) -> NodeProcess:
+    args = ["run", team.name, "--node", name, "--zenoh-listen", f"127.0.0.1:{ports[name]}"]
+    for other in ("ground", "rescap", "rescar"):
+        if other != name:
+            args += ["--zenoh-connect", f"127.0.0.1:{ports[other]}"]
+    if name == "ground":
+        args += ["--serve", f"127.0.0.1:{ports['serve']}"]
+    else:
+        args += ["--quiet"]
+    return NodeProcess(args, team.parent)
+
+
+def command(team: Path, serve_port: int, *words: str) -> None:
+    """``fprimepy cmd`` through the ground node's ground link."""
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "fprimepy.cli",
+            "cmd",
+            "--connect",
+            f"127.0.0.1:{serve_port}",
+            "--dictionary",
+            team.name,
+            "--timeout",
+            "10",
+            *words,
+        ],
+        cwd=team.parent,
+        capture_output=True,
+        text=True,
+        timeout=30,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def robots_running(ground: NodeProcess, times: int = 1) -> None:
+    ground.wait_for("resCapExecutor.SHOW_TRANSITION", 20.0, times=times)
+    ground.wait_for("resCarExecutor.SHOW_TRANSITION", 20.0, times=times)
+
+
+def test_mission_across_three_processes_behaves_as_in_one_process(team: Path) -> None:
+    expected = in_one_process(team)
+    assert expected["resCarExecutor"][-1] == (
+        "ENV_UPDATE: >> [ResCar] Environment Sensor Updates: find_casualty = 0"
+    )
+    with processes() as started:
+        nodes, ports = start_nodes(team, started)
+        ground = nodes["ground"]
+        ground.wait_for("ground link: serving on")
+        robots_running(ground)
+        command(team, ports["serve"], "envManager.SET_ENV", "ground_casualty", "True")
+        ground.wait_for("[ResCar] Environment Sensor Updates: find_casualty = 0")
+        ground.wait_for(
+            "resCapExecutor.SHOW_TRANSITION",
+            times=ground.count("resCapExecutor.SHOW_TRANSITION") + 1,
+        )
+        codes = {name: node.stop() for name, node in nodes.items()}
+    assert codes == {"ground": 0, "rescap": 0, "rescar": 0}, ground.output
+    for node in nodes.values():
+        assert "deployment Mission stopped cleanly" in node.output
+    assert by_instance(events_of(ground)) == expected
+    assert "[ground] node rescap is present" in ground.output
+    assert "[rescap] node ground is present" in ground.output  # rescap's own event, forwarded
+
+
+def test_a_robot_killed_and_restarted_rejoins_the_mission(team: Path) -> None:
+    with processes() as started:
+        nodes, ports = start_nodes(team, started)
+        ground = nodes["ground"]
+        robots_running(ground)
+        nodes["rescar"].kill()
+        ground.wait_for("groundTransport.PEER_LOST: [ground] node rescar went away")
+        ground.wait_for("rescapTransport.PEER_LOST: [rescap] node rescar went away")
+        rescar = node_process(team, "rescar", ports)
+        started.append(rescar)
+        ground.wait_for("groundTransport.PEER_UP: [ground] node rescar is present", times=2)
+        ground.wait_for("rescarTransport.PEER_UP: [rescar] node ground is present", times=2)
+        ground.wait_for("rescapTransport.PEER_UP: [rescap] node rescar is present", times=2)
+        # the restarted robot missed the mission's START: command it through the ground node
+        command(team, ports["serve"], "resCarController.START")
+        ground.wait_for("[ResCar] Simulation Starts --", times=2)
+        ground.wait_for(
+            "resCarExecutor.SHOW_TRANSITION",
+            times=ground.count("resCarExecutor.SHOW_TRANSITION") + 1,
+        )
+        command(team, ports["serve"], "envManager.SET_ENV", "ground_casualty", "True")
+        ground.wait_for("[ResCar] Environment Sensor Updates: find_casualty = 1")
+        ground.wait_for("[ResCap] Environment Sensor Updates: ground_casualty = 0")
+        for node in (ground, nodes["rescap"], rescar):
+            assert node.stop() == 0, node.output
