@@ -9,9 +9,7 @@ so every component uses its defaults.
 
 from __future__ import annotations
 
-import os
 import struct
-import tempfile
 import zlib
 from pathlib import Path
 from typing import Any
@@ -28,6 +26,7 @@ from fprimepy import (
     guarded_input,
 )
 from fprimepy.core.fw import PrmGet, PrmSet
+from fprimepy.files import write_atomic
 
 __all__ = ("PrmDb", "read_parameter_file", "write_parameter_file")
 
@@ -84,22 +83,7 @@ def read_parameter_file(path: Path) -> dict[int, bytes]:
 
 def write_parameter_file(path: Path, table: dict[int, bytes]) -> None:
     """Write atomically: a temporary file in the same folder, fsync, rename, fsync the folder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(encode_parameters(table))
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    dir_fd = os.open(path.parent, os.O_RDONLY)
-    try:
-        os.fsync(dir_fd)
-    finally:
-        os.close(dir_fd)
+    write_atomic(path, encode_parameters(table), durable=True)
 
 
 class PrmDb(ActiveComponent):

@@ -17,8 +17,16 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Demos: rescap (example 4-1, §5.2), rescap-rescar (example 5-1, §5.3), "
         "alarm (example 4-2), landmine (example 4-3).",
     )
-    p.add_argument("name", metavar="NAME", help=f"one of: {', '.join(_NAMES)}")
+    p.add_argument(
+        "name",
+        metavar="NAME",
+        help=f"one of: {', '.join(_NAMES)}; or a mission or team file (with its scenario.yaml)",
+    )
     p.add_argument("--out", default=None, metavar="DIR", help="output folder (default: demo-NAME)")
+    p.add_argument("--scenario", default=None, metavar="FILE", help="another scenario file")
+    p.add_argument(
+        "--duration", type=float, default=None, metavar="SECONDS", help="simulate this long"
+    )
     p.add_argument("--no-gif", action="store_true", help="do not draw the animated GIF")
     p.add_argument("--all-events", action="store_true", help="also print diagnostic events")
     p.add_argument("--quiet", action="store_true", help="do not print the event log")
@@ -33,7 +41,7 @@ def _demo(args: argparse.Namespace) -> int:
     from fprimepy.sim.demos import run_demo
 
     console = Console(highlight=False, soft_wrap=True)
-    out = Path(args.out or f"demo-{args.name}")
+    out = Path(args.out or f"demo-{Path(args.name).stem}")
 
     def show(record: EventRecord) -> None:
         if args.quiet:
@@ -47,6 +55,8 @@ def _demo(args: argparse.Namespace) -> int:
     result = run_demo(
         args.name,
         out,
+        scenario=Path(args.scenario) if args.scenario else None,
+        duration=args.duration,
         on_event=show,
         log=lambda m: console.print(f"[dim]{m}[/dim]"),
         gif=not args.no_gif,

@@ -31,6 +31,7 @@ from fprimepy.codegen.templates import (
     topology_yaml,
 )
 from fprimepy.errors import InputError, Location
+from fprimepy.files import write_atomic
 from fprimepy.logic import Automaton
 from fprimepy.logic.serial import formula_to_data
 
@@ -330,10 +331,7 @@ def clean(folder: Path) -> GenerationResult:
 
 
 def _write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
+    write_atomic(path, text)
 
 
 def _remove(folder: Path, files: list[str]) -> list[str]:

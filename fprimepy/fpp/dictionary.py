@@ -14,12 +14,12 @@ for upper-case parameter names (every parameter in fprimepy's components). Opcod
 from __future__ import annotations
 
 import json
-import os
 import tempfile
 from pathlib import Path
 from typing import Any
 
 from fprimepy.errors import RuntimeFault
+from fprimepy.files import write_atomic
 from fprimepy.fpp.export import FppExport
 from fprimepy.fpp.tools import run_tool
 
@@ -60,15 +60,4 @@ def fpp_dictionary(
 
 def write_dictionary(data: dict[str, Any], path: Path | str) -> Path:
     """Write a JSON dictionary atomically (a temporary sibling, then renamed)."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(data, f, indent=2)
-            f.write("\n")
-        os.replace(tmp, target)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return target
+    return write_atomic(path, json.dumps(data, indent=2) + "\n")

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from fprimepy.errors import InputError, Location
+from fprimepy.files import write_atomic
 from fprimepy.maps.ltlmop_writer import regions_text
 from fprimepy.maps.types import Decomposition
 
@@ -86,12 +86,4 @@ def write_decomposition(decomposition: Decomposition, path: str | os.PathLike[st
     else:
         data = decomposition_to_dict(decomposition)
         text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
-    handle, temporary = tempfile.mkstemp(suffix=target.suffix, dir=target.parent or ".")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return target
+    return write_atomic(target, text)

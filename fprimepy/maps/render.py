@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -16,6 +15,7 @@ from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
 from fprimepy.errors import InputError, Location
+from fprimepy.files import atomic_path
 from fprimepy.maps.types import Color, Decomposition, RegionMap
 
 __all__ = ("render_map",)
@@ -155,12 +155,6 @@ def render_map(
         figure.suptitle(f"{source.parent.name}/{source.name}", fontsize=12)
     figure.tight_layout()
     target = Path(path)
-    handle, temporary = tempfile.mkstemp(suffix=".png", dir=target.parent or ".")
-    os.close(handle)
-    try:
+    with atomic_path(target) as temporary:
         figure.savefig(temporary, format="png")
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
     return target

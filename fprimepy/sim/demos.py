@@ -13,15 +13,15 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from fprimepy.core.fw import EventRecord
-from fprimepy.errors import InputError
+from fprimepy.errors import InputError, Location
 from fprimepy.sim.runner import SimulationResult, prepare, simulate
 from fprimepy.sim.scenario import load_scenario
 
-__all__ = ("DEMOS", "SPECS", "Demo", "run_demo")
+__all__ = ("DEMOS", "SPECS", "Demo", "find_demo", "run_demo")
 
 #: the repository's mission folder
 SPECS = Path(__file__).resolve().parent.parent.parent / "specs"
@@ -31,13 +31,13 @@ SPECS = Path(__file__).resolve().parent.parent.parent / "specs"
 class Demo:
     name: str
     spec: str  # a project file, or a team file of several robots (relative to specs/)
-    scenario: str
-    title: str
+    scenario: str  # the scenario file (relative to specs/)
+    title: str  # the robot's name in the log ("" for the project's)
     about: str
 
     @property
     def spec_path(self) -> Path:
-        return SPECS / self.spec
+        return SPECS / self.spec  # an absolute path stays as it is
 
     @property
     def scenario_path(self) -> Path:
@@ -79,10 +79,41 @@ DEMOS: dict[str, Demo] = {
 }
 
 
+def find_demo(name: str, scenario: Path | None = None) -> Demo:
+    """A demo by name, or one made of a mission (or team) file and its scenario.
+
+    A path to a project or team file is a demo too; its scenario is ``scenario`` or the
+    ``scenario.yaml`` beside it.
+
+    Raises:
+        InputError: an unknown name (with the closest one), or a file without a scenario.
+    """
+    demo = DEMOS.get(name)
+    if demo is not None:
+        if scenario is not None:
+            demo = replace(demo, scenario=str(scenario.resolve()))
+        return demo
+    path = Path(name)
+    if path.suffix in (".yaml", ".yml", ".spec") and path.is_file():
+        chosen = scenario or path.parent / "scenario.yaml"
+        if not chosen.is_file():
+            raise InputError(f"{path}: no scenario (give --scenario FILE)", Location(str(chosen)))
+        return Demo(path.stem, str(path.resolve()), str(chosen.resolve()), "", str(path))
+    import difflib
+
+    close = difflib.get_close_matches(name, list(DEMOS), n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    raise InputError(
+        f"unknown demo {name!r}{hint} (demos: {', '.join(DEMOS)}, or a mission or team file)"
+    )
+
+
 def run_demo(
     name: str,
     out: Path,
     *,
+    scenario: Path | None = None,
+    duration: float | None = None,
     on_event: Callable[[EventRecord], None] | None = None,
     log: Callable[[str], None] = lambda _: None,
     trajectories: bool = True,
@@ -92,26 +123,28 @@ def run_demo(
 ) -> SimulationResult:
     """Synthesize, generate (into ``out/deployment``) and simulate demo ``name``; files go to ``out``.
 
+    ``name`` is a demo of :data:`DEMOS` or a mission or team file (see :func:`find_demo`);
+    ``scenario`` replaces the demo's scenario file and ``duration`` its length.
+
     Raises:
-        InputError: an unknown demo name (with the closest one), or any error of the pipeline.
+        InputError: an unknown demo, or any error of the pipeline (nothing runs then).
     """
     from fprimepy.codegen import generate, generate_team, is_team_file
 
-    demo = DEMOS.get(name)
-    if demo is None:
-        import difflib
-
-        close = difflib.get_close_matches(name, list(DEMOS), n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise InputError(f"unknown demo {name!r}{hint} (demos: {', '.join(DEMOS)})")
-    scenario = load_scenario(demo.scenario_path)
+    demo = find_demo(name, scenario)
+    plan = load_scenario(demo.scenario_path)
+    if duration is not None:
+        if duration <= 0:
+            raise InputError(f"--duration must be positive, not {duration}")
+        plan = replace(plan, duration=duration)
+    log(f"{demo.name}: {demo.about}")
     folder = out / "deployment"
     if is_team_file(demo.spec_path):
         generate_team(demo.spec_path, folder, autostart=1.0, log=log)
     else:
-        generate(demo.spec_path, folder, title=demo.title, autostart=1.0, log=log)
+        generate(demo.spec_path, folder, title=demo.title or None, autostart=1.0, log=log)
     log(f"deployment generated in {folder}")
-    sim = prepare(folder, scenario, out)
+    sim = prepare(folder, plan, out)
     return simulate(
         sim,
         on_event=on_event,

@@ -36,13 +36,13 @@ __all__ = (
     "WireError",
     "decode_any",
     "decode_batch",
-    "decode_request",
     "decode_reply",
+    "decode_request",
     "encode_any",
     "encode_batch",
-    "encode_request",
     "encode_reply_error",
     "encode_reply_ok",
+    "encode_request",
 )
 
 WIRE_VERSION = 1

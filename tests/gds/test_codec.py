@@ -68,7 +68,7 @@ def test_a_value_that_does_not_fit_says_why(annotation: object, text: str, messa
 def test_records_survive_the_packet_round_trip() -> None:
     d = Dictionary.from_topology(load_topology(REF))
     event = EventRecord(
-        0x1001,
+        0x1000,
         "signalGen",
         "SettingsChanged",
         Severity.ACTIVITY_HI,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import asyncio
 import socket
 import time
-from collections.abc import AsyncIterator, Callable, Iterator, Mapping
+from collections.abc import AsyncIterator, Callable, Mapping
 from contextlib import asynccontextmanager
 from pathlib import Path
 
@@ -66,23 +66,25 @@ def ports() -> dict[str, str]:
 
 
 @pytest.fixture
-def node(pair: Topology, ports: dict[str, str]) -> Iterator[Callable[..., object]]:
+def node(pair: Topology, ports: dict[str, str]) -> Callable[..., object]:
+    """``async with node("a") as (deployment, link)``: node ``a`` of the pair, running."""
+
     @asynccontextmanager
     async def run(
         name: str,
         *,
         offline: Mapping[str, OfflinePolicy] | None = None,
-        timeout: float = 1.0,
+        reply_within: float = 1.0,
     ) -> AsyncIterator[tuple[Deployment, NodeLink]]:
         plan = plan_node(pair, name)
         others = tuple(e for n, e in ports.items() if n != name)
-        config = NodeConfig(name, listen=(ports[name],), connect=others, timeout=timeout)
+        config = NodeConfig(name, listen=(ports[name],), connect=others, timeout=reply_within)
         link = NodeLink(pair, plan, config, offline=offline)
         dep = Deployment(pair, instances=plan.instances, connector=link.attach)
         async with link, dep.running():
             yield dep, link
 
-    yield run
+    return run
 
 
 async def until(condition: Callable[[], bool], within: float = 5.0) -> None:

@@ -21,8 +21,8 @@ from fprimepy.core.fw import (
     Tlm,
     TlmRecord,
 )
-from fprimepy.core.types import serialize
 from fprimepy.core.types import String as FwString
+from fprimepy.core.types import serialize
 from fprimepy.transport import WIRE_VERSION, PortCodec, WireError
 from fprimepy.transport.codec import (
     decode_any,
@@ -118,7 +118,7 @@ def test_truncated_or_padded_messages_are_wire_errors() -> None:
 
 
 def test_a_value_that_cannot_cross_nodes_is_named() -> None:
-    with pytest.raises(TypeError, match="object value .* cannot be sent to another node"):
+    with pytest.raises(TypeError, match=r"object value .* cannot be sent to another node"):
         encode_any(object())
     with pytest.raises(TypeError, match="port Signal takes 3 argument"):
         PortCodec(Signal).encode_args(("a",))

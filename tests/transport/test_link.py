@@ -37,7 +37,7 @@ async def test_sync_call_back_into_the_calling_node_does_not_deadlock(node: Any)
 async def test_sync_call_to_an_absent_peer_fails_at_once_with_the_port_and_node(
     node: Any,
 ) -> None:
-    async with node("a", timeout=1.0) as (a, _):
+    async with node("a", reply_within=1.0) as (a, _):
         start = time.monotonic()
         with pytest.raises(
             PeerUnavailableError, match=r"server\.addIn\[0\] is on node b, which is not reachable"

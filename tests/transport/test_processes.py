@@ -8,7 +8,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-
 from fprimepy.core.clock import VirtualClock
 from fprimepy.core.fw import EventRecord
 from fprimepy.topology import Deployment, load_topology

@@ -129,58 +129,7 @@ def _end(child: subprocess.Popen[str]) -> None:
         child.wait(5)
 
 
-# ------------------------------------------------------------------ fprimepy ports
-async def ours(folder: Path, messages: int, calls: int, trials: int) -> tuple[float, float]:
-    from fprimepy.topology import Deployment, load_topology
-    from fprimepy.transport import NodeConfig, NodeLink, plan_node
-
-    path = folder / "bench.yaml"
-    path.write_text(TOPOLOGY, encoding="utf-8")
-    topology = load_topology(path)
-    a, b = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
-    child = _child(
-        ["-m", "fprimepy.cli", "run", str(path), "--node", "b", "--quiet", "--zenoh-listen", b]
-        + ["--zenoh-connect", a, "--zenoh-timeout", "5"]
-    )
-    try:
-        plan = plan_node(topology, "a")
-        link = NodeLink(topology, plan, NodeConfig("a", listen=(a,), connect=(b,), timeout=5.0))
-        dep = Deployment(topology, instances=plan.instances, connector=link.attach)
-        async with link, dep.running():
-            if not await link.wait_for_peers(30.0):
-                raise RuntimeError("node b did not appear within 30 s")
-            source: Any = dep["source"]  # transport.Source (this file, imported by its name)
-            loop = asyncio.get_running_loop()
-
-            async def burst(n: int) -> float:
-                source.done = loop.create_future()
-                start = time.perf_counter()
-                send = source.dataOut
-                for i in range(n):
-                    send(i)
-                send(SENTINEL)
-                count = await asyncio.wait_for(source.done, 60.0)
-                elapsed = time.perf_counter() - start
-                if count != n:
-                    raise RuntimeError(f"{count} of {n} messages arrived")
-                return n / elapsed
-
-            await burst(min(messages, 2000))  # warm-up
-            rate = max([await burst(messages) for _ in range(trials)])
-            ping = source.pingOut
-            for i in range(100):
-                ping(i)
-            times = []
-            for i in range(calls):
-                t0 = time.perf_counter()
-                ping(i)
-                times.append(time.perf_counter() - t0)
-            return rate, statistics.median(times)
-    finally:
-        _end(child)
-
-
-# ------------------------------------------------------------------ bare Zenoh
+# ------------------------------------------------------------------ bare Zenoh (node b's twin)
 def bare_peer(listen: str, connect: str) -> None:
     """The bare Zenoh counterpart of node b: count samples, answer queries; until stdin closes."""
     import zenoh
@@ -189,7 +138,9 @@ def bare_peer(listen: str, connect: str) -> None:
 
     sentinel = SENTINEL.to_bytes(4, "big")
     with zenoh.open(zenoh_config(NodeConfig("bare-b", listen=(listen,), connect=(connect,)))) as s:
-        done = s.declare_publisher("bench/bare/done", congestion_control=zenoh.CongestionControl.BLOCK)
+        done = s.declare_publisher(
+            "bench/bare/done", congestion_control=zenoh.CongestionControl.BLOCK
+        )
         count = [0]
 
         def on_sample(sample: Any) -> None:
@@ -210,80 +161,164 @@ def bare_peer(listen: str, connect: str) -> None:
         done.undeclare()
 
 
-def bare(messages: int, calls: int, trials: int) -> tuple[float, float]:
+class Bare:
+    """Node a's bare Zenoh twin: a publisher, a subscriber for the count back, blocking gets."""
+
+    def __init__(self, session: Any) -> None:
+        import zenoh
+
+        self.session = session
+        self.got: list[int] = []
+        self.arrived = threading.Event()
+
+        def on_done(sample: Any) -> None:
+            self.got.append(int.from_bytes(sample.payload.to_bytes(), "big"))
+            self.arrived.set()
+
+        self.sub = session.declare_subscriber("bench/bare/done", on_done)
+        self.pub = session.declare_publisher(
+            "bench/bare/data", congestion_control=zenoh.CongestionControl.BLOCK
+        )
+
+    def ready(self) -> bool:
+        replies = self.session.get("bench/bare/ping", payload=b"x", timeout=1.0)
+        return bool(self.pub.matching_status.matching) and any(r.ok is not None for r in replies)
+
+    def burst(self, n: int) -> float:
+        self.arrived.clear()
+        put = self.pub.put
+        start = time.perf_counter()
+        for i in range(n):
+            put(i.to_bytes(4, "big"))
+        put(SENTINEL.to_bytes(4, "big"))
+        if not self.arrived.wait(60):
+            raise RuntimeError("the bare peer did not answer within 60 s")
+        elapsed = time.perf_counter() - start
+        if self.got[-1] != n:
+            raise RuntimeError(f"{self.got[-1]} of {n} bare messages arrived")
+        return n / elapsed
+
+    def call(self, i: int) -> float:
+        t0 = time.perf_counter()
+        replies = list(
+            self.session.get("bench/bare/ping", payload=i.to_bytes(4, "big"), timeout=5.0)
+        )
+        elapsed = time.perf_counter() - t0
+        if not replies or replies[0].ok is None:
+            raise RuntimeError("a bare query got no reply")
+        return elapsed
+
+    def close(self) -> None:
+        self.sub.undeclare()
+        self.pub.undeclare()
+
+
+# ------------------------------------------------------------------ both, interleaved
+async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[str, float]:
+    """Bursts and calls alternate between fprimepy and bare Zenoh, so both see the same load."""
     import zenoh
 
-    from fprimepy.transport import NodeConfig, zenoh_config
+    from fprimepy.topology import Deployment, load_topology
+    from fprimepy.transport import NodeConfig, NodeLink, plan_node, zenoh_config
 
+    path = folder / "bench.yaml"
+    path.write_text(TOPOLOGY, encoding="utf-8")
+    topology = load_topology(path)
     a, b = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
-    child = _child([str(Path(__file__).resolve()), "--bare-peer", b, a])
+    bare_a, bare_b = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
+    children = [
+        _child(
+            [
+                *("-m", "fprimepy.cli", "run", str(path), "--node", "b", "--quiet"),
+                *("--zenoh-listen", b, "--zenoh-connect", a, "--zenoh-timeout", "5"),
+            ]
+        ),
+        _child([str(HERE / "transport.py"), "--bare-peer", bare_b, bare_a]),
+    ]
     try:
-        with zenoh.open(zenoh_config(NodeConfig("bare-a", listen=(a,), connect=(b,)))) as s:
-            got: list[int] = []
-            arrived = threading.Event()
+        plan = plan_node(topology, "a")
+        link = NodeLink(topology, plan, NodeConfig("a", listen=(a,), connect=(b,), timeout=5.0))
+        dep = Deployment(topology, instances=plan.instances, connector=link.attach)
+        bare_config = NodeConfig("bare-a", listen=(bare_a,), connect=(bare_b,))
+        with zenoh.open(zenoh_config(bare_config)) as session:
+            bare = Bare(session)
+            async with link, dep.running():
+                if not await link.wait_for_peers(30.0):
+                    raise RuntimeError("node b did not appear within 30 s")
+                deadline = time.monotonic() + 30
+                while not bare.ready():
+                    if time.monotonic() > deadline:
+                        raise RuntimeError("the bare peer did not appear within 30 s")
+                    await asyncio.sleep(0.05)
+                source: Any = dep["source"]  # transport.Source (this file, imported by its name)
+                loop = asyncio.get_running_loop()
 
-            def on_done(sample: Any) -> None:
-                got.append(int.from_bytes(sample.payload.to_bytes(), "big"))
-                arrived.set()
+                async def burst(n: int) -> float:
+                    source.done = loop.create_future()
+                    send = source.dataOut
+                    start = time.perf_counter()
+                    for i in range(n):
+                        send(i)
+                    send(SENTINEL)
+                    count = await asyncio.wait_for(source.done, 60.0)
+                    elapsed = time.perf_counter() - start
+                    if count != n:
+                        raise RuntimeError(f"{count} of {n} messages arrived")
+                    return n / elapsed
 
-            sub = s.declare_subscriber("bench/bare/done", on_done)
-            pub = s.declare_publisher(
-                "bench/bare/data", congestion_control=zenoh.CongestionControl.BLOCK
-            )
-            deadline = time.monotonic() + 30
-            while not pub.matching_status.matching or not any(
-                r.ok is not None for r in s.get("bench/bare/ping", payload=b"x", timeout=1.0)
-            ):
-                if time.monotonic() > deadline:
-                    raise RuntimeError("the bare peer did not appear within 30 s")
-                time.sleep(0.05)
-            sentinel = SENTINEL.to_bytes(4, "big")
+                def call(i: int) -> float:
+                    t0 = time.perf_counter()
+                    source.pingOut(i)
+                    return time.perf_counter() - t0
 
-            def burst(n: int) -> float:
-                arrived.clear()
-                start = time.perf_counter()
-                for i in range(n):
-                    pub.put(i.to_bytes(4, "big"))
-                pub.put(sentinel)
-                if not arrived.wait(60):
-                    raise RuntimeError("the bare peer did not answer within 60 s")
-                elapsed = time.perf_counter() - start
-                if got[-1] != n:
-                    raise RuntimeError(f"{got[-1]} of {n} bare messages arrived")
-                return n / elapsed
-
-            burst(min(messages, 2000))
-            rate = max(burst(messages) for _ in range(trials))
-            for i in range(100):
-                list(s.get("bench/bare/ping", payload=i.to_bytes(4, "big"), timeout=5.0))
-            times = []
-            for i in range(calls):
-                t0 = time.perf_counter()
-                replies = list(s.get("bench/bare/ping", payload=i.to_bytes(4, "big"), timeout=5.0))
-                times.append(time.perf_counter() - t0)
-                if not replies or replies[0].ok is None:
-                    raise RuntimeError("a bare query got no reply")
-            sub.undeclare()
-            pub.undeclare()
-            return rate, statistics.median(times)
+                await burst(min(messages, 2000))  # warm-up
+                bare.burst(min(messages, 2000))
+                ours_rate = bare_rate = 0.0
+                for _ in range(trials):
+                    bare_rate = max(bare_rate, bare.burst(messages))
+                    ours_rate = max(ours_rate, await burst(messages))
+                for i in range(100):
+                    call(i)
+                    bare.call(i)
+                ours_rtt: list[float] = []
+                bare_rtt: list[float] = []
+                block = 50
+                for start in range(0, calls, block):
+                    bare_rtt += [bare.call(i) for i in range(start, start + block)]
+                    ours_rtt += [call(i) for i in range(start, start + block)]
+            bare.close()
+        return {
+            "ours_rate": ours_rate,
+            "bare_rate": bare_rate,
+            "ours_rtt": statistics.median(ours_rtt),
+            "bare_rtt": statistics.median(bare_rtt),
+        }
     finally:
-        _end(child)
+        for child in children:
+            _end(child)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0] if __doc__ else None)
     parser.add_argument("--messages", type=int, default=50_000)
-    parser.add_argument("--calls", type=int, default=1000)
-    parser.add_argument("--trials", type=int, default=3)
+    parser.add_argument("--calls", type=int, default=2000)
+    parser.add_argument("--trials", type=int, default=5)
     parser.add_argument("--bare-peer", nargs=2, metavar=("LISTEN", "CONNECT"))
     args = parser.parse_args()
     if args.bare_peer:
         bare_peer(*args.bare_peer)
         return
-    bare_rate, bare_rtt = bare(args.messages, args.calls, args.trials)
     with tempfile.TemporaryDirectory() as tmp:
-        our_rate, our_rtt = asyncio.run(ours(Path(tmp), args.messages, args.calls, args.trials))
-    print(f"async port, cross-process: {our_rate:,.0f} msg/s; bare Zenoh pub/sub: {bare_rate:,.0f} msg/s")
+        m = asyncio.run(measure(Path(tmp), args.messages, args.calls, args.trials))
+    our_rate, bare_rate, our_rtt, bare_rtt = (
+        m["ours_rate"],
+        m["bare_rate"],
+        m["ours_rtt"],
+        m["bare_rtt"],
+    )
+    print(
+        f"async port, cross-process: {our_rate:,.0f} msg/s; bare Zenoh pub/sub: {bare_rate:,.0f} msg/s"
+    )
     print(
         f"sync port call round trip: median {our_rtt * 1e3:.3f} ms; "
         f"bare Zenoh get: {bare_rtt * 1e3:.3f} ms"

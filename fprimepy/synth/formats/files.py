@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
 
 from fprimepy.errors import InputError, Location
+from fprimepy.files import write_atomic
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import VarName
@@ -48,16 +48,7 @@ def write_automaton(
     chosen: AutomatonFormat = format or _SUFFIXES.get(target.suffix.lower(), "aut")
     if chosen not in ("aut", "json", "dot"):
         raise InputError(f"unknown automaton format {chosen!r} (aut, json or dot)")
-    text = _render(aut, chosen)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent or ".")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return target
+    return write_atomic(target, _render(aut, chosen))
 
 
 _SECTION = re.compile(r"^(\w+):")
