@@ -28,6 +28,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "--duration", type=float, default=None, metavar="SECONDS", help="simulate this long"
     )
     p.add_argument("--no-gif", action="store_true", help="do not draw the animated GIF")
+    p.add_argument(
+        "--real-time", action="store_true", help="run at the speed of the wall clock (to watch it)"
+    )
     p.add_argument("--all-events", action="store_true", help="also print diagnostic events")
     p.add_argument("--quiet", action="store_true", help="do not print the event log")
     p.set_defaults(func=_demo)
@@ -60,10 +63,12 @@ def _demo(args: argparse.Namespace) -> int:
         on_event=show,
         log=lambda m: console.print(f"[dim]{m}[/dim]"),
         gif=not args.no_gif,
+        real_time=args.real_time,
     )
+    label = args.name if args.name in _NAMES else Path(args.name).stem
     speedup = result.simulated / result.wall if result.wall > 0 else float("inf")
     console.print(
-        f"[bold]{args.name}[/bold]: {result.simulated:.1f} s simulated in {result.wall:.2f} s "
+        f"[bold]{label}[/bold]: {result.simulated:.1f} s simulated in {result.wall:.2f} s "
         f"({speedup:.0f}x real time), {len(result.events)} events"
     )
     for what, path in result.files.items():

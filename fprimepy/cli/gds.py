@@ -33,14 +33,15 @@ def _gds(args: argparse.Namespace) -> int:
 
     folder = Path(args.log_dir) if args.log_dir else default_log_dir()
 
-    async def main() -> None:
+    async def main() -> bool:
         apps: list[ConsoleApp] = []
-        log = RunLog(folder)
+        logs: list[RunLog] = []
 
         def prepare(ground: object) -> None:
-            apps.append(
-                ConsoleApp(ground, title=f"fprimepy gds {args.topology or args.connect}", log=log)
-            )
+            # the options are valid and the ground is ready: only now is anything written
+            logs.append(RunLog(folder))
+            title = f"fprimepy gds {args.topology or args.connect}"
+            apps.append(ConsoleApp(ground, title=title, log=logs[0]))
 
         try:
             async with open_ground(
@@ -52,8 +53,10 @@ def _gds(args: argparse.Namespace) -> int:
             ):
                 await apps[0].run()
         finally:
-            log.close()
+            for log in logs:
+                log.close()
+        return bool(logs)
 
-    asyncio.run(main())
-    print(f"run log: {folder}")
+    if asyncio.run(main()):
+        print(f"run log: {folder}")
     return 0

@@ -16,10 +16,10 @@ from typing import Any
 
 import pydantic
 
-from fprimepy.core.events import EventSpec
+from fprimepy.core.events import python_format
 from fprimepy.core.fw import EventRecord, TlmRecord
 from fprimepy.core.types import base_type, deserialize, fw_type_of, serialize
-from fprimepy.gds.dictionary import Arg, CommandDef, Dictionary
+from fprimepy.gds.dictionary import Arg, CommandDef, Dictionary, EventDef
 from fprimepy.gds.packets import (
     TIME_SIZE,
     EventPacket,
@@ -195,16 +195,29 @@ def telemetry_packet(dictionary: Dictionary, record: TlmRecord) -> bytes:
     return encode_telemetry(record.id, record.time, serialize(definition.type, record.value))
 
 
+_FORMATS: dict[str, str] = {}
+
+
+def _text(definition: EventDef, args: tuple[Any, ...]) -> str:
+    fmt = _FORMATS.get(definition.format)
+    if fmt is None:
+        fmt = _FORMATS[definition.format] = python_format(definition.format)
+    shown = tuple(getattr(a, "name", a) for a in args)
+    try:
+        return fmt.format(*shown)
+    except (ValueError, IndexError, TypeError):
+        return definition.format + " " + " ".join(str(a) for a in shown)
+
+
 def decode_event(dictionary: Dictionary, packet: EventPacket) -> EventRecord:
     """An event record from a LOG packet, with its text formatted as the runtime formats it."""
     definition = dictionary.event_ids.get(packet.id)
     if definition is None:
         raise PacketError(f"unknown event id {packet.id:#x}")
     try:
-        args, _ = decode_args(definition.args, packet.args)
+        args, _ = decode_args(definition.args, packet.args) if definition.args else ((), 0)
     except ValueError as exc:
         raise PacketError(f"event {definition.name}: {exc}") from None
-    spec = EventSpec(definition.short_name, definition.severity, definition.format, ())
     return EventRecord(
         packet.id,
         definition.instance,
@@ -212,7 +225,7 @@ def decode_event(dictionary: Dictionary, packet: EventPacket) -> EventRecord:
         definition.severity,
         packet.time,
         args,
-        spec.text(args),
+        _text(definition, args),
     )
 
 

@@ -49,13 +49,17 @@ TLM_WIDTH = 58
 STATUS_ROWS = 6
 
 
-def to_ansi(renderable: RenderableType, width: int) -> str:
-    """``renderable`` as ANSI text ``width`` columns wide (rich renders, prompt_toolkit shows)."""
+def to_ansi(renderable: RenderableType, width: int, *, wrap: bool = False) -> str:
+    """``renderable`` as ANSI text ``width`` columns wide (rich renders, prompt_toolkit shows);
+    lines longer than ``width`` are cut, or folded with ``wrap``."""
     buf = io.StringIO()
     console = Console(
         file=buf, force_terminal=True, color_system="standard", width=width, highlight=False
     )
-    console.print(renderable, end="", no_wrap=True, overflow="crop")
+    if wrap:
+        console.print(renderable, end="")
+    else:
+        console.print(renderable, end="", no_wrap=True, overflow="crop")
     return buf.getvalue()
 
 
@@ -241,7 +245,9 @@ class ConsoleApp:
         self.events_window = Window(self.events_control, wrap_lines=False)
         self.tlm_window = Window(FormattedTextControl(self._tlm_text), wrap_lines=False)
         self.status_window = Window(
-            FormattedTextControl(lambda: ANSI(to_ansi(self.state.status, self._width()))),
+            FormattedTextControl(
+                lambda: ANSI(to_ansi(self.state.status, self._width(), wrap=True))
+            ),
             height=Dimension.exact(STATUS_ROWS),
             wrap_lines=True,
         )
@@ -257,8 +263,16 @@ class ConsoleApp:
             [
                 VSplit(
                     [
-                        Frame(self.events_window, title=self._events_title),
-                        Frame(self.tlm_window, title="Telemetry", width=TLM_WIDTH + 2),
+                        Frame(
+                            self.events_window,
+                            title=self._events_title,
+                            width=Dimension(min=40, weight=3),
+                        ),
+                        Frame(
+                            self.tlm_window,
+                            title="Telemetry",
+                            width=Dimension(min=30, max=TLM_WIDTH + 2, weight=2),
+                        ),
                     ]
                 ),
                 self.status_window,
@@ -279,10 +293,8 @@ class ConsoleApp:
 
     # ------------------------------------------------------------------ rendering
     def _width(self) -> int:
-        try:
-            return max(20, self.application.output.get_size().columns)
-        except Exception:  # no terminal yet
-            return 100
+        info = self.status_window.render_info  # None before the first repaint
+        return info.window_width if info is not None else 100
 
     def _events_title(self) -> str:
         extra = (
@@ -301,7 +313,9 @@ class ConsoleApp:
         return ANSI("\n".join(to_ansi(t, width) for t in lines))
 
     def _tlm_text(self) -> ANSI:
-        return ANSI(to_ansi(self.state.telemetry_table(), TLM_WIDTH))
+        info = self.tlm_window.render_info
+        width = info.window_width if info is not None else TLM_WIDTH
+        return ANSI(to_ansi(self.state.telemetry_table(), width))
 
     def _keys(self) -> KeyBindings:
         kb = KeyBindings()

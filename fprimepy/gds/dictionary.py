@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import difflib
 import enum
+import functools
 import json
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -106,11 +107,11 @@ class EventDef:
     description: str = ""
     throttle: int | None = None
 
-    @property
+    @functools.cached_property
     def instance(self) -> str:
         return self.name.rsplit(".", 1)[0]
 
-    @property
+    @functools.cached_property
     def short_name(self) -> str:
         return self.name.rsplit(".", 1)[1]
 
@@ -124,11 +125,11 @@ class ChannelDef:
     format: str | None = None
     description: str = ""
 
-    @property
+    @functools.cached_property
     def instance(self) -> str:
         return self.name.rsplit(".", 1)[0]
 
-    @property
+    @functools.cached_property
     def short_name(self) -> str:
         return self.name.rsplit(".", 1)[1]
 

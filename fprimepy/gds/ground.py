@@ -46,7 +46,10 @@ class Ground(Protocol):
     def on_telemetry(self, callback: TlmCallback) -> None: ...
 
     async def command(self, name: str, values: Sequence[Any] = ()) -> CmdResponse:
-        """Send ``name`` with converted argument values; return its response."""
+        """Send ``name`` with its argument values (text is converted); return its response."""
+
+    async def send_encoded(self, definition: CommandDef, args: bytes) -> CmdResponse:
+        """Send a command whose arguments are already serialized; return its response."""
 
     def now(self) -> float:
         """The deployment's time in seconds (what time tags and absolute sequence times use)."""

@@ -10,6 +10,8 @@ accepts ground clients such as ``fprimepy gds --connect``. Either way:
 * downlink: every event the event logger receives and every telemetry update the telemetry store
   receives is serialized with the dictionary's types, framed and written to every connected peer.
   Nothing is dropped: a slow peer's packets wait in its queue (a writer task awaits ``drain``).
+  As in F Prime, what happens while no peer is connected is not downlinked. Telemetry goes down as
+  it is written (the telemetry store's subscription), not batched on the store's ``Run`` tick.
 """
 
 from __future__ import annotations
@@ -121,8 +123,10 @@ class GroundLink:
         *,
         framing: str = "fprime",
         dictionary: Dictionary | None = None,
+        note: Callable[[str], None] | None = None,
     ) -> None:
         self.deployment = deployment
+        self.note = note or (lambda message: None)
         self.framing_name = framing
         make_framing(framing)  # reject an unknown name now
         self.dictionary = dictionary or Dictionary.from_topology(deployment.topology)
@@ -184,6 +188,9 @@ class GroundLink:
 
     async def _session(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         stream = PacketStream(reader, writer, make_framing(self.framing_name, "flight"))
+        peer = writer.get_extra_info("peername")
+        where = f"{peer[0]}:{peer[1]}" if isinstance(peer, tuple) else "peer"
+        self.note(f"ground link: {where} connected")
         stream.start()
         self.peers.append(stream)
         self.stats.connections += 1
@@ -193,6 +200,7 @@ class GroundLink:
                 self._uplink(packet)
         finally:
             self.peers.remove(stream)
+            self.note(f"ground link: {where} disconnected")
             self.stats.discarded_bytes += stream.framing.discarded
             if not self.peers:
                 self._connected.clear()

@@ -80,7 +80,11 @@ async def run_with_ground(
         raise
     if target is None and args.serve is None:
         return await body
-    link = GroundLink(deployment, framing=args.framing)
+
+    def note(message: str) -> None:
+        console.print(f"[dim]{message}[/dim]")
+
+    link = GroundLink(deployment, framing=args.framing, note=note)
     if target is not None:
         host, port = target
         console.print(

@@ -120,6 +120,7 @@ def run_demo(
     gif: bool = True,
     strategy: bool = True,
     frame_step: float = 1.0,
+    real_time: bool = False,
 ) -> SimulationResult:
     """Synthesize, generate (into ``out/deployment``) and simulate demo ``name``; files go to ``out``.
 
@@ -153,4 +154,5 @@ def run_demo(
         strategy=strategy,
         frame_step=frame_step,
         title=demo.title,
+        real_time=real_time,
     )

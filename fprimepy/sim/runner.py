@@ -100,7 +100,9 @@ def robots_of(folder: Path) -> list[Robot]:
     for entry in manifest.missions:
         config_dir = folder / entry.name / "config"
         config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
-        compiled = compile_path(Path(entry.spec))
+        # the deployment's own copy of the specification, so that the map matches the strategy
+        copy = config_dir / Path(entry.spec).name
+        compiled = compile_path(copy if copy.is_file() else Path(entry.spec))
         if compiled.decomposition is None:
             raise InputError(
                 f"mission {entry.title} has no map; the simulator needs one", Location(entry.spec)
@@ -160,7 +162,7 @@ def _vehicle(robot: Robot, setup: RobotSetup, scenario: Scenario) -> Vehicle:
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise InputError(
                 f"robot {robot.title}: unknown region {region!r} to avoid{hint}",
-                Location(scenario.source),
+                Location(scenario.source, setup.line),
             )
     start = robot.decomposition.piece(robot.initial_piece).point
     if setup.vehicle == "quadrotor":
@@ -187,7 +189,8 @@ def _check_scenario(scenario: Scenario, robots: list[Robot]) -> None:
             close = difflib.get_close_matches(title, titles, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise InputError(
-                f"unknown robot {title!r} in the scenario{hint}", Location(scenario.source)
+                f"unknown robot {title!r} in the scenario{hint}",
+                Location(scenario.source, scenario.robots[title].line),
             )
     sensors = sorted({s for r in robots for s in r.sensors})
     for step in scenario.timeline:
@@ -205,7 +208,8 @@ def _check_scenario(scenario: Scenario, robots: list[Robot]) -> None:
                 close = difflib.get_close_matches(str(action), known, n=1)
                 hint = f"; did you mean {close[0]!r}?" if close else ""
                 raise InputError(
-                    f"robot {robot.title} has no action {action!r}{hint}", Location(scenario.source)
+                    f"robot {robot.title} has no action {action!r}{hint}",
+                    Location(scenario.source, scenario.robot(robot.title).line),
                 )
 
 
@@ -252,7 +256,10 @@ def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
             overrides[f"{p}_{action}"] = {**common, "behaviour": spec}
     overrides["eventLogger"] = {"log_dir": str(out)}
     overrides["tlmStore"] = {"log_dir": str(out)}
-    text = "# Written by `fprimepy demo`: topology.yaml with the built-in simulator's components.\n"
+    text = (
+        "# Written by `fprimepy demo`: topology.yaml with the built-in simulator's components.\n"
+        "# The simulated world reaches them as init arguments: run it with fprimepy.sim.simulate.\n"
+    )
     text += yaml.safe_dump(raw, sort_keys=False, width=120)
     path = folder / "simulation.yaml"
     path.write_text(text, encoding="utf-8")
@@ -321,16 +328,19 @@ def _fresh_imports(sim: Simulation) -> None:
 
 
 async def _run(
-    sim: Simulation, on_event: Callable[[EventRecord], None] | None, events: list[EventRecord]
+    sim: Simulation,
+    on_event: Callable[[EventRecord], None] | None,
+    events: list[EventRecord],
+    real_time: bool,
 ) -> float:
-    from fprimepy.core.clock import VirtualClock
+    from fprimepy.core.clock import RealClock, VirtualClock
     from fprimepy.topology import Deployment, load_topology
 
     _fresh_imports(sim)
     topology = load_topology(sim.topology_path)
-    deployment = Deployment(topology, clock=VirtualClock(autojump=True), overrides=sim.overrides)
+    clock = RealClock() if real_time else VirtualClock(autojump=True)
+    deployment = Deployment(topology, clock=clock, overrides=sim.overrides)
     world, robots = sim.world, sim.robots
-    clock = deployment.clock
 
     def listen(record: EventRecord) -> None:
         events.append(record)
@@ -349,6 +359,8 @@ async def _run(
     deployment.on_event(listen)
     async with deployment.running():
         for step in sim.scenario.timeline:
+            if step.at > sim.scenario.duration:
+                break  # the timeline is in time order
             await clock.sleep_until(step.at)
             for sensor, value in step.set:
                 for robot in robots:  # known at once to the actions of this very step (a photo)
@@ -370,8 +382,11 @@ def simulate(
     strategy: bool = True,
     frame_step: float = 1.0,
     title: str = "",
+    real_time: bool = False,
 ) -> SimulationResult:
     """Run the simulation to the scenario's end and write its record into the world's folder.
+
+    The clock is virtual (as fast as possible, in event order) unless ``real_time``.
 
     Always ``events.jsonl`` and ``telemetry.jsonl`` (the loggers') and ``trajectories.json``
     (every sample); with
@@ -380,7 +395,7 @@ def simulate(
     """
     result = SimulationResult(sim.world, sim.robots)
     started = time.perf_counter()
-    result.simulated = asyncio.run(_run(sim, on_event, result.events))
+    result.simulated = asyncio.run(_run(sim, on_event, result.events, real_time))
     result.wall = time.perf_counter() - started
     out = sim.world.out_dir or sim.folder
     result.files["events"] = out / "events.jsonl"

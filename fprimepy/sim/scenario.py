@@ -57,6 +57,8 @@ class RobotSetup:
     avoid: tuple[str, ...] = ()
     stay_time: float = 2.0
     actions: Mapping[str, Any] = field(default_factory=dict)
+    #: the line of the scenario file that sets the robot up, for error messages
+    line: int | None = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)
@@ -131,7 +133,9 @@ def _robot(title: str, raw: Any, source: str, data: Any) -> RobotSetup:
             f"robot {title}: actions must map action names to behaviours",
             location_of(source, data, ("robots", title, "actions")),
         )
-    return RobotSetup(vehicle=str(vehicle), avoid=tuple(avoid), actions=dict(actions), **numbers)
+    return RobotSetup(
+        vehicle=str(vehicle), avoid=tuple(avoid), actions=dict(actions), line=where.line, **numbers
+    )
 
 
 def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:

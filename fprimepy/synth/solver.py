@@ -104,8 +104,13 @@ class Solution:
             raise Unrealizable(f"{self.game.name or 'the game'} is unrealizable: no strategy")
         if self._strategy is None:
             start = time.perf_counter()
+            # as slugs does: no sifting during extraction (measured on AMBA 3: 84 s with it,
+            # 43 s without, for the per-goal relations)
+            self.symbolic.backend.set_reordering(False)
             self._strategy = build_strategy(self.symbolic, self.region)
-            self.stats.strategy_nodes = sum(m.dag_size for m in self._strategy.moves)
+            self.stats.strategy_nodes = sum(
+                c.when.dag_size + c.target.dag_size for cases in self._strategy.cases for c in cases
+            )
             self.stats.strategy_s += time.perf_counter() - start
         return self._strategy
 
@@ -126,9 +131,6 @@ class Solution:
         if prefer not in self._automata:
             symbolic = self.symbolic_strategy()
             start = time.perf_counter()
-            # slugs switches reordering off for extraction, too: the enumeration is then
-            # deterministic and no sifting runs between the many small restrictions
-            self.symbolic.backend.set_reordering(False)
             self._automata[prefer] = enumerate_automaton(
                 symbolic,
                 self.semantics,

@@ -9,10 +9,13 @@ takes the moves of the *first* entry that covers it, so the robot always makes p
 * rho2: in layer ``r > 0`` the move descends to ``Y[j][r-1]``, a lower basin layer;
 * rho3: otherwise the move stays in ``X[j][r][i]`` while the environment violates ``J^e_i``.
 
-:class:`SymbolicStrategy` holds these relations (``strategy[j]`` over ``x, y, x', y'``);
-:func:`enumerate_automaton` turns them into an explicit :class:`~fprimepy.logic.Automaton`
-breadth-first from the initial states, choosing ONE system move per state and environment move
-(preferring a state already in the automaton, so the automaton stays small).
+:class:`SymbolicStrategy` keeps, per goal, the ordered list of cases ``(when, target)``: in the
+(state, env move) pairs ``when`` the system moves into ``target`` (slugs's ``strategyDumpingData``).
+The per-goal relations ``moves[j](x, y, x', y')`` are built from them only on demand (for a dump):
+they are much larger than the cases (AMBA 3: ~100k nodes per goal, and most of the extraction
+time). :func:`enumerate_automaton` turns the cases into an explicit
+:class:`~fprimepy.logic.Automaton` breadth-first from the initial states, choosing ONE system
+move per state and environment move (preferring a state already in the automaton).
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ from fprimepy.synth.backend import Bdd, Node
 from fprimepy.synth.fixpoint import Semantics, WinningRegion
 from fprimepy.synth.symbolic import SymbolicGame
 
-__all__ = ("Preference", "SymbolicStrategy", "build_strategy", "enumerate_automaton")
+__all__ = ("Case", "Preference", "SymbolicStrategy", "build_strategy", "enumerate_automaton")
 
 Preference: TypeAlias = Literal["progress", "reuse"]
 
@@ -39,13 +42,37 @@ _CANDIDATES = 64
 """At most this many system moves are compared per (state, env move) when choosing one."""
 
 
+@dataclass(frozen=True)
+class Case:
+    """In the (state, env move) pairs ``when`` (over ``x, y, x'``), move into ``target``."""
+
+    when: Node
+    target: Node
+
+
 @dataclass
 class SymbolicStrategy:
-    """Goal ``j``'s move relation ``moves[j](x, y, x', y')`` and the winning set ``z``."""
+    """Goal ``j``'s cases ``cases[j]`` (first match wins) and the winning set ``z``."""
 
     game: SymbolicGame
     z: Node
-    moves: list[Node]
+    cases: list[list[Case]]
+    _moves: list[Node] | None = None
+
+    @property
+    def moves(self) -> list[Node]:
+        """Goal ``j``'s move relation over ``x, y, x', y'``: ``\\/_k when_k & target_k``, within
+        both players' safety (built on first use)."""
+        if self._moves is None:
+            g = self.game
+            bdd = g.bdd
+            self._moves = []
+            for cases in self.cases:
+                relation = bdd.false
+                for case in cases:
+                    relation = relation | (case.when & case.target & g.sys_trans)
+                self._moves.append(relation & g.env_trans)
+        return self._moves
 
     def dump(self, path: str | Path) -> None:
         """Write the relations (and ``z``) with dd's JSON dump, and a sidecar ``.vars.json``.
@@ -72,7 +99,7 @@ class SymbolicStrategy:
             "primed": self.game.primes,
             "roots": list(named),
             "constants": constants,
-            "goal_count": len(self.moves),
+            "goal_count": len(self.cases),
         }
         sidecar_path = path.with_suffix(".vars.json")
         sidecar_partial = sidecar_path.with_name(f".{sidecar_path.name}.partial")
@@ -85,30 +112,30 @@ def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:
     """Goal-by-goal positional strategies from the stored layers (slugs's extraction order).
 
     For layer ``(r, i)`` with target ``T = (J^s_j & Z') | Y[r-1]' | (!J^e_i & X[r][i]')``, the
-    (state, env move) pairs not covered yet that ``X[r][i]`` can push into ``T`` (one relational
-    product ``\\E y' . sys_trans & T``) take the moves into ``T``; both transition relations are
-    conjoined once at the end, not per layer.
+    (state, env move) pairs not covered yet from which ``X[r][i]`` can move into ``T`` (one
+    relational product ``\\E y' . sys_trans & T``) become the case ``(when, T)``.
     """
     bdd = g.bdd
     be = g.backend
     z_next = g.prime(region.z)
     not_assumptions = [~a for a in g.env_goals]
-    moves: list[Node] = []
+    per_goal: list[list[Case]] = []
     for goal, layers in zip(g.sys_goals, region.layers, strict=True):
         reach_goal = goal & z_next
         covered = bdd.false
-        relation = bdd.false
         below = bdd.false
+        cases: list[Case] = []
         for y, xs in zip(layers.y, layers.x, strict=True):
             live = reach_goal | g.prime(below)
             for x, not_a in zip(xs, not_assumptions, strict=True):
                 target = live | (not_a & g.prime(x))
-                new_cases = x & be.and_exists(g.sys_trans, target, g.sys_primed) & ~covered
-                relation = relation | (new_cases & target)
-                covered = covered | new_cases
+                when = x & be.and_exists(g.sys_trans, target, g.sys_primed) & ~covered
+                if when != bdd.false:
+                    cases.append(Case(when, target))
+                    covered = covered | when
             below = y
-        moves.append(relation & g.sys_trans & g.env_trans)
-    return SymbolicStrategy(g, region.z, moves)
+        per_goal.append(cases)
+    return SymbolicStrategy(g, region.z, per_goal)
 
 
 def _let(bdd: Bdd, values: dict[str, bool], u: Node) -> Node:
@@ -172,7 +199,7 @@ def enumerate_automaton(
     deadline = None if max_seconds is None else time.perf_counter() + max_seconds
     g = strategy.game
     bdd = g.bdd
-    n_goals = len(strategy.moves)
+    n_goals = len(strategy.cases)
     env, sys = g.env_vars, g.sys_vars
     env_p, sys_p = g.env_primed, g.sys_primed
     unprime = {g.primes[v]: v for v in g.primes}
@@ -250,9 +277,23 @@ def enumerate_automaton(
         sid = queue.popleft()
         x, y, rank = values[sid]
         here = x | y
-        relation = _let(bdd, here, strategy.moves[rank])
-        for x_next in _assignments(bdd, bdd.exist(sys_p, relation), env_p):
-            picked = choose(here, rank, x_next, _let(bdd, x_next, relation))
+        # the cases restricted to this state: env moves (over x') and their targets
+        whens = [_let(bdd, here, case.when) for case in strategy.cases[rank]]
+        legal = _let(bdd, here, g.env_trans)
+        sys_here = _let(bdd, here, g.sys_trans)
+        # the cases are disjoint (each covers only what the earlier ones left): every env
+        # move is in exactly one of them
+        moves = [
+            (x_next, index)
+            for index, when in enumerate(whens)
+            if when != bdd.false
+            for x_next in _assignments(bdd, when & legal, env_p)
+        ]
+        moves.sort(key=lambda move: tuple(move[0][v] for v in env_p))
+        for x_next, index in moves:
+            target = strategy.cases[rank][index].target
+            options = _let(bdd, x_next, sys_here) & _let(bdd, here | x_next, target)
+            picked = choose(here, rank, x_next, options)
             if picked is not None:
                 xs = {unprime[k]: b for k, b in x_next.items()}
                 successors[sid].append(state_id(xs, picked[0], picked[1]))

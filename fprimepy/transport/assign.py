@@ -23,7 +23,7 @@ from fprimepy.transport.partition import DEFAULT_NODE
 __all__ = ("assign_nodes", "robot_of")
 
 
-def robot_of(instance: Mapping[str, Any], folder: Path, robots: set[str]) -> str | None:
+def robot_of(instance: Mapping[str, Any], robots: set[str]) -> str | None:
     """The robot (lower-case mission name) an instance entry belongs to, or ``None``."""
     dotted = str(instance.get("class", ""))
     package = dotted.split(".", 1)[0]
@@ -76,7 +76,8 @@ def assign_nodes(
 ) -> dict[str, str]:
     """Write a copy of a generated team topology with a ``node:`` on every instance.
 
-    ``nodes`` assigns instances explicitly (instance -> node) and wins over the rule above. With
+    ``nodes`` assigns instances explicitly (instance -> node) and wins over a ``node:`` already in
+    the file, which wins over the rule above. With
     ``base_port``, the nodes file next to ``out_path`` (``<stem>.nodes.yaml``) is written too: the
     ground node listens on ``host:base_port``, the next node on ``base_port + 1`` ..., and each
     node connects to every node before it. Returns the placement (instance -> node).
@@ -115,7 +116,8 @@ def assign_nodes(
     for name, entry in instances.items():
         if not isinstance(entry, dict):
             raise InputError(f"instances.{name}: expected a mapping", Location(str(source)))
-        node = explicit.get(name) or robot_of(entry, source.parent, robots) or ground
+        given = entry.get("node")
+        node = explicit.get(name) or given or robot_of(entry, robots) or ground
         where[name] = node
         out_instances[name] = {**entry, "node": node}
     out = Path(out_path)

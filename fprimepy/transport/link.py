@@ -21,9 +21,18 @@ sync/guarded of an event, telemetry or        one-way (F Prime's hub forwards th
 command-registration pattern
 sync/guarded ``TimeGet``                      the local clock plus the offset measured from the
                                               time node whenever it (re)appears
+sync/guarded ``PrmGet``                       request/reply; while the parameter node is away a
+                                              read is ``INVALID`` (defaults, with an event)
 other sync/guarded                            request/reply with a timeout; an absent node fails
-                                              at once with :class:`PeerUnavailableError`
+                                              at once with :class:`PeerUnavailableError`, a
+                                              silent one with :class:`CallTimeoutError`, a
+                                              raising handler with :class:`RemoteCallError`
 ============================================  =================================================
+
+A sync call blocks its caller's thread (the event loop), as in F Prime; calls coming into the node
+meanwhile run nested inside that wait (see :mod:`fprimepy.transport.bridge`), so call chains that
+cross nodes and come back do not deadlock. When a node comes back after being away, the local
+components register their commands with its dispatcher again.
 
 While a peer node is away, one-way messages to it are held and delivered, in order, when it comes
 back (``buffer``, the default, bounded by ``buffer_size``), or counted as dropped (``drop``); either
@@ -70,7 +79,19 @@ from fprimepy.transport.partition import NodePlan, output_name
 if TYPE_CHECKING:
     from fprimepy.topology.deployment import Deployment
 
-__all__ = ("LinkStatistics", "NodeLink", "link_of", "monitor_connections")
+__all__ = (
+    "BATCH",
+    "CallProxy",
+    "Carriage",
+    "LinkStatistics",
+    "NodeLink",
+    "OneWayProxy",
+    "ParamProxy",
+    "TimeMirror",
+    "carriage",
+    "link_of",
+    "monitor_connections",
+)
 
 _REPLY, _ERROR, _DONE = "reply", "error", "done"
 BATCH = 256
@@ -393,6 +414,7 @@ class NodeLink:
         self.received = 0
         self.rejected = 0
         self._last_seq: dict[str, tuple[int, int]] = {}
+        self._appeared: set[str] = set()
         self._outgoing: list[Connection] = list(plan.outgoing)
         self._incoming: list[Connection] = list(plan.incoming)
 
@@ -533,7 +555,7 @@ class NodeLink:
             return
         import zenoh
 
-        key = _key(self.prefix, "call", c)
+        key_expr = zenoh.KeyExpr(_key(self.prefix, "call", c))  # parsed once, not per reply
         dispatcher = self.dispatcher
         assert dispatcher is not None
 
@@ -542,13 +564,13 @@ class NodeLink:
 
             def work() -> None:
                 with query:  # finalized on exit, so the caller's get completes at once
-                    query.reply(key, self._answer(codec, target, payload))
+                    query.reply(key_expr, self._answer(codec, target, payload))
 
             dispatcher.submit(work)
 
         self._declared.append(
             session.declare_queryable(
-                key, zenoh.handlers.Callback(on_query, indirect=False), complete=True
+                key_expr, zenoh.handlers.Callback(on_query, indirect=False), complete=True
             )
         )
 
@@ -611,6 +633,8 @@ class NodeLink:
         if node == self.node or self.present.get(node, False) == up:
             return
         self.present[node] = up
+        returned = up and node in self._appeared
+        self._appeared.add(node)
         if self._presence_changed is not None:
             self._presence_changed.set()
         monitor = self.monitor
@@ -630,8 +654,18 @@ class NodeLink:
                 if new and monitor is not None:
                     proxy.dropped_reported = proxy.dropped
                     monitor.MESSAGES_DROPPED(self.node, new, proxy.name[:120], node)
+            if returned:
+                self._register_again(node)
         elif monitor is not None:
             monitor.PEER_LOST(self.node, node)
+
+    def _register_again(self, node: str) -> None:
+        """A node came back (restarted): register the local commands with its dispatcher again."""
+        if self.deployment is None:
+            return
+        for proxy in self._one_way:
+            if proxy.peer == node and proxy.codec.port_type is CmdReg:
+                self.deployment.instances[proxy.connection.source].register_commands()
 
     async def wait_for_peers(self, within: float | None = None) -> bool:
         """Wait (at most ``within`` seconds, default the node's ``wait``) until every node this one

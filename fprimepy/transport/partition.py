@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
+from typing import Any
 
 from fprimepy.errors import InputError, Location
 from fprimepy.topology.build import Connection, Topology
@@ -51,6 +52,13 @@ class NodePlan:
 
     def node_of(self, instance: str) -> str:
         return self.placement[instance]
+
+    def __rich_repr__(self) -> Any:
+        yield self.node
+        yield "instances", len(self.instances)
+        yield "peers", self.peers
+        yield "outgoing", len(self.outgoing)
+        yield "incoming", len(self.incoming)
 
 
 def plan_node(topology: Topology, node: str, *, default: str = DEFAULT_NODE) -> NodePlan:

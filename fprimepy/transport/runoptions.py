@@ -78,6 +78,11 @@ def node_link(topology: Any, args: argparse.Namespace, console: Any = None) -> A
         if any(zenoh_args):
             raise InputError("the --zenoh-* options need --node NAME")
         return None
+    if getattr(args, "virtual_time", False) or topology.spec.clock == "virtual":
+        raise InputError(
+            f"--node {node}: a virtual clock cannot be shared between processes; "
+            "run a distributed deployment in real time"
+        )
     for value, option in (
         (args.zenoh_timeout, "--zenoh-timeout"),
         (args.zenoh_wait, "--zenoh-wait"),

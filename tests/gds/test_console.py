@@ -152,6 +152,9 @@ def test_the_real_console_in_a_terminal(tmp_path: Path) -> None:
         assert before < 10 and after >= 420
         keys("signalGen.SignalGen_Settings 1 2 SQURE", "Enter")
         screen = _wait_for(capture, r"\^ type must be one of SINE, SQUARE, TRIANGLE")
+        assert "cmd> signalGen.SignalGen_Settings 1 2 SQURE" in screen.splitlines()[-1]  # kept
+        keys("C-u", "Up", "Up")  # history
+        _wait_for(capture, r"cmd> counter\.Counter_Set 420")
         keys("C-u", "quit", "Enter")
         deadline = time.monotonic() + 10
         while time.monotonic() < deadline:
@@ -247,3 +250,80 @@ def test_the_console_attached_to_a_serving_deployment_runs_a_sequence(tmp_path: 
         "counter.Counter_Set",
         "cmdDisp.CMD_NO_OP",
     ]
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["gds"], "give a TOPOLOGY to run here, or --connect HOST:PORT"),
+        (["gds", str(REF), "--connect", "127.0.0.1:5000"], "not both"),
+        (["gds", "--connect", "127.0.0.1:5000"], "--connect needs the deployment's dictionary"),
+    ],
+)
+def test_gds_cli_refuses_bad_options_and_writes_nothing(
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+    argv: list[str],
+    message: str,
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("FPRIMEPY_DICTIONARY", raising=False)
+    from fprimepy.cli import main
+
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+async def test_the_console_app_headless_sends_commands_and_quits(tmp_path: Path) -> None:
+    import asyncio
+
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+
+    from fprimepy import VirtualClock
+    from fprimepy.gds.console import ConsoleApp
+    from fprimepy.gds.ground import LocalGround
+    from fprimepy.gds.runlog import RunLog
+    from tests.gds.gdskit import ref_deployment
+
+    dep = ref_deployment(tmp_path, VirtualClock())
+    log = RunLog(tmp_path / "log")
+    with create_pipe_input() as keyboard, create_app_session(input=keyboard, output=DummyOutput()):
+        app = ConsoleApp(LocalGround(dep), log=log)
+        async with dep.running():
+            task = asyncio.create_task(app.run())
+
+            async def shown(text: str) -> None:
+                for _ in range(500):
+                    if any(text in t.plain for _, t in app.state.lines):
+                        return
+                    await asyncio.sleep(0.01)
+                raise AssertionError(f"{text!r} not in the event pane")
+
+            keyboard.send_text("counter.Cou\t")
+            for _ in range(500):
+                if app.input.text == "counter.Counter_Set":
+                    break
+                await asyncio.sleep(0.01)
+            keyboard.send_text(" 5\r")
+            await shown("< counter.Counter_Set: OK")
+            keyboard.send_text("\x1b[5~")  # PageUp scrolls back
+            await asyncio.sleep(0.05)
+            assert app.state.scroll > 0
+            keyboard.send_text("\x1b[6~filter component counter\r")
+            await asyncio.sleep(0.05)
+            assert app.state.filter.components == {"counter"}
+            keyboard.send_text("quit\r")
+            await asyncio.wait_for(task, 5)
+    log.close()
+    assert app.state.telemetry["counter.Count"].value == 5
+    assert "counter.CountSet: Count set to 5" in [
+        f"{r.qualified_name}: {r.text}" for r, _ in app.state.lines if r is not None
+    ]
+    assert (
+        '"command": "counter.Counter_Set", "args": [5], "response": "OK"'
+        in (tmp_path / "log" / "commands.jsonl").read_text()
+    )

@@ -51,11 +51,59 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
         os.killpg(proc.pid, signal.SIGKILL)
 
 
-def _cli(*args: str, timeout: float = 30) -> str:
+def _cli(folder: Path, *args: str, timeout: float = 30) -> str:
     done = subprocess.run(
-        [str(BIN / "fprime-cli"), *args], capture_output=True, text=True, timeout=timeout
+        [str(BIN / "fprime-cli"), *args],
+        cwd=folder,  # fprime-cli writes its logs to ./logs
+        capture_output=True,
+        text=True,
+        timeout=timeout,
     )
     return done.stdout + done.stderr
+
+
+API_TEST = """\
+def test_the_gds_test_api_drives_fprimepy(fprime_test_api):
+    api = fprime_test_api
+    assert api.await_telemetry("counter.Count", timeout=10) is not None
+    api.send_and_assert_command("cmdDisp.CMD_NO_OP", timeout=10)
+    api.send_and_assert_command("counter.Counter_Set", ["12"], timeout=10)
+    api.send_and_assert_event(
+        "signalGen.SignalGen_Settings", ["1.5", "0.5", "TRIANGLE"], ["signalGen.SettingsChanged"],
+        timeout=10,
+    )
+    api.await_telemetry("signalGen.Type", "TRIANGLE", start=0, timeout=10)
+"""
+
+
+def _gds_test_api(folder: Path, common: list[str]) -> None:
+    """fprime-gds's pytest Test API (``fprime_test_api``), whose ``send_and_assert_command`` waits
+    for ``cmdDisp.OpCodeDispatched`` then ``cmdDisp.OpCodeCompleted``."""
+    test = folder / "api" / "test_api.py"
+    test.parent.mkdir()
+    test.write_text(API_TEST)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "--rootdir",
+            str(test.parent),
+            str(test),
+            "--logs",
+            str(folder / "api-logs"),
+            *common,
+        ],
+        cwd=test.parent,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "1 passed" in done.stdout
 
 
 @needs_gds
@@ -125,20 +173,20 @@ def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str)
                 start_new_session=True,
             )
         # telemetry flows: the counter ticks once a second
-        first = _cli("channels", *common, "-c", "counter", "-t", "20")
+        first = _cli(tmp_path, "channels", *common, "-c", "counter", "-t", "20")
         assert "counter.Count (4608)" in first, first
         watcher = subprocess.Popen(
             [str(BIN / "fprime-cli"), "events", *common, "-t", "30", "-s", "Count set to 777"],
+            cwd=tmp_path,
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,
         )
         try:
-            for _ in range(
-                10
-            ):  # the watcher needs a moment to subscribe; the command is idempotent
+            # the watcher needs a moment to subscribe; the command is idempotent
+            for _ in range(10):
                 time.sleep(1.5)
-                _cli("command-send", *common, "counter.Counter_Set", "--arguments", "777")
+                _cli(tmp_path, "command-send", *common, "counter.Counter_Set", "--arguments", "777")
                 if watcher.poll() is not None:
                     break
             out, _ = watcher.communicate(timeout=30)
@@ -150,9 +198,11 @@ def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str)
             "counter.CountSet (4609)" in out
             and "EventSeverity.ACTIVITY_HI : Count set to 777" in out
         ), out
-        after = _cli("channels", *common, "-c", "counter", "-t", "20")
+        after = _cli(tmp_path, "channels", *common, "-c", "counter", "-t", "20")
         value = int(after.strip().splitlines()[-1].split()[-1])
         assert value >= 777, after
+        if framing == "fprime":
+            _gds_test_api(tmp_path, common)
     finally:
         if fsw is not None:
             _stop(fsw)

@@ -123,7 +123,7 @@ def _free_port() -> int:
         return port
 
 
-def test_cmd_cli_exit_status_is_the_response_code(
+def test_cmd_and_seq_cli_against_a_serving_deployment(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     port = _free_port()
@@ -161,6 +161,14 @@ def test_cmd_cli_exit_status_is_the_response_code(
         assert "did you mean 'counter.Counter_Set'?" in capsys.readouterr().err
         assert main([*base, "counter.Counter_Set", "-3"]) == 2
         assert "greater than or equal to 0" in capsys.readouterr().err
+        plan = tmp_path / "plan.seq"
+        plan.write_text("R0.1 counter.Counter_Set 3\nR0.1 signalGen.SignalGen_Settings 0 1 SINE\n")
+        connect = ["--connect", f"127.0.0.1:{port}", "--dictionary", str(dictionary)]
+        assert main(["seq", "run", str(plan), *connect]) == 2  # the second command fails
+        lines = capsys.readouterr().out.splitlines()
+        assert lines[0].endswith(f"{plan}:1 counter.Counter_Set: OK")
+        assert lines[1].endswith(f"{plan}:2 signalGen.SignalGen_Settings: VALIDATION_ERROR")
+        assert lines[2] == f"sequence {plan}: stopped (response 2)"
     finally:
         server.send_signal(signal.SIGTERM)
         deadline = time.monotonic() + 10

@@ -54,3 +54,61 @@ def test_an_unknown_demo_exits_two_with_the_closest_name(
     assert main(["demo", "rescapp", "--out", str(tmp_path / "x")]) == 2
     assert "unknown demo 'rescapp'; did you mean 'rescap'?" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def test_any_mission_file_runs_with_a_scenario_and_duration_given(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from fprimepy.sim.demos import SPECS
+
+    monkeypatch.setenv("COLUMNS", "200")
+    scenario = tmp_path / "mine.yaml"
+    scenario.write_text(
+        "robots:\n  Rescar: {vehicle: ground, speed: 25}\n"
+        "timeline:\n  - {at: 5, set: {find_casualty: true}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "car"
+    spec = str(SPECS / "rescar" / "rescar.yaml")
+    code = main(
+        [
+            "demo",
+            spec,
+            "--scenario",
+            str(scenario),
+            "--duration",
+            "12",
+            "--out",
+            str(out),
+            "--no-gif",
+        ]
+    )
+    assert code == 0
+    text = capsys.readouterr().out
+    assert (
+        "rescarExecutor.ENV_UPDATE: >> [Rescar] Environment Sensor Updates: find_casualty = 1"
+        in text
+    )
+    assert "rescar: 12.1 s simulated" in text
+    assert (out / "trajectories.png").is_file() and not (out / "run.gif").exists()
+
+
+def test_a_mission_file_without_a_scenario_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from fprimepy.sim.demos import SPECS
+
+    spec = str(SPECS / "rescar" / "rescar.yaml")
+    assert main(["demo", spec, "--out", str(tmp_path / "x")]) == 2
+    assert "no scenario (give --scenario FILE)" in capsys.readouterr().err
+
+
+def test_real_time_follows_the_wall_clock(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from fprimepy.sim.demos import run_demo
+
+    result = run_demo("alarm", tmp_path, duration=1.5, real_time=True, gif=False, strategy=False)
+    assert 1.5 <= result.simulated < 2.5
+    assert result.wall >= 1.4
+    assert result.events_named("START_RECV")  # the robots started at 1 s

@@ -63,10 +63,22 @@ def test_unknown_sensors_and_robots_are_refused_before_anything_runs(tmp_path: P
     with pytest.raises(InputError, match="unknown sensor 'enemmy'; did you mean 'enemy'") as caught:
         prepare(folder, load_scenario(bad), tmp_path / "out")
     assert str(caught.value).startswith(f"{bad}:2:")
-    bad.write_text("robots:\n  ResCup: {vehicle: quadrotor}\n", encoding="utf-8")
-    with pytest.raises(InputError, match="did you mean 'ResCap'"):
-        prepare(folder, load_scenario(bad), tmp_path / "out")
-    bad.write_text("robots:\n  ResCap: {avoid: [nofli]}\n", encoding="utf-8")
-    with pytest.raises(InputError, match="did you mean 'nofly'"):
-        prepare(folder, load_scenario(bad), tmp_path / "out")
+    for text, message in (
+        (
+            "robots:\n  ResCup: {vehicle: quadrotor}\n",
+            "unknown robot 'ResCup' in the scenario; did you mean 'ResCap'",
+        ),
+        (
+            "robots:\n  ResCap: {avoid: [nofli]}\n",
+            "unknown region 'nofli' to avoid; did you mean 'nofly'",
+        ),
+        (
+            "robots:\n  ResCap: {actions: {atack: photo}}\n",
+            "has no action 'atack'; did you mean 'attack'",
+        ),
+    ):
+        bad.write_text(text, encoding="utf-8")
+        with pytest.raises(InputError, match=message) as caught:
+            prepare(folder, load_scenario(bad), tmp_path / "out")
+        assert str(caught.value).startswith(f"{bad}:2:")
     assert not (tmp_path / "out").exists()

@@ -14,7 +14,7 @@ import pytest
 from fprimepy.topology import Deployment, load_topology
 from fprimepy.topology.build import Topology
 from fprimepy.transport import NodeConfig, NodeLink, plan_node
-from fprimepy.transport.config import OfflinePolicy
+from fprimepy.transport.config import Mode, OfflinePolicy
 from tests.transport.nodes import speed_up
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -75,10 +75,12 @@ def node(pair: Topology, ports: dict[str, str]) -> Callable[..., object]:
         *,
         offline: Mapping[str, OfflinePolicy] | None = None,
         reply_within: float = 1.0,
+        mode: Mode = "peer",
     ) -> AsyncIterator[tuple[Deployment, NodeLink]]:
         plan = plan_node(pair, name)
         others = tuple(e for n, e in ports.items() if n != name)
-        config = NodeConfig(name, listen=(ports[name],), connect=others, timeout=reply_within)
+        listen = () if mode == "client" else (ports[name],)
+        config = NodeConfig(name, mode, listen, others, timeout=reply_within)
         link = NodeLink(pair, plan, config, offline=offline)
         dep = Deployment(pair, instances=plan.instances, connector=link.attach)
         async with link, dep.running():

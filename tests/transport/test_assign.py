@@ -79,3 +79,27 @@ def test_an_unknown_node_suggests_the_closest(pair: Topology) -> None:
         plan_node(pair, "c")
     with pytest.raises(InputError, match="did you mean 'b'"):
         plan_node(pair, "bb")
+
+
+def test_a_node_plan_renders_its_share(team: Path) -> None:
+    import io
+
+    from rich.console import Console
+
+    console = Console(file=io.StringIO(), width=100, color_system=None)
+    console.print(plan_node(load_topology(team), "rescar"))
+    text = console.file.getvalue()  # type: ignore[attr-defined]
+    assert (
+        text
+        == "NodePlan('rescar', instances=5, peers=('ground', 'rescap'), outgoing=18, incoming=5)\n"
+    )
+
+
+def test_nodes_already_in_the_file_are_kept(team: Path, tmp_path: Path) -> None:
+    data = yaml.safe_load(team.read_text(encoding="utf-8"))
+    data["instances"]["envManager"]["node"] = "field"
+    edited = team.parent / "edited.yaml"
+    edited.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    where = assign_nodes(edited, tmp_path / "again.yaml", base_port=None)
+    assert where["envManager"] == "field"
+    assert where["resCapExecutor"] == "rescap"

@@ -47,3 +47,10 @@ def test_one_node_runs_alone_and_stops_cleanly(
     assert f"transport: node b (peer) listening on tcp/127.0.0.1:{port}, connecting to -" in out
     assert "transport: starting without node(s) a (not present after 0 s)" in out
     assert "deployment Pair stopped cleanly" in out
+
+
+def test_a_node_cannot_run_on_virtual_time(
+    pair_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["run", str(pair_file), "--node", "a", "--virtual-time"]) == 2
+    assert "a virtual clock cannot be shared between processes" in capsys.readouterr().err

@@ -2,12 +2,25 @@
 
 from __future__ import annotations
 
+import asyncio
 import time
+from collections.abc import AsyncIterator, Callable
+from contextlib import AbstractAsyncContextManager, asynccontextmanager
+from pathlib import Path
 from typing import Any
 
 import pytest
 
-from fprimepy.transport import PeerUnavailableError, RemoteCallError
+from fprimepy.core.fw import CmdResponse, ParamValid
+from fprimepy.core.types import U32, serialize
+from fprimepy.topology import Deployment, load_topology
+from fprimepy.transport import (
+    NodeConfig,
+    NodeLink,
+    PeerUnavailableError,
+    RemoteCallError,
+    plan_node,
+)
 from tests.transport.conftest import event_texts, until
 
 
@@ -125,3 +138,79 @@ async def test_a_peer_that_leaves_and_returns_produces_events_on_both_sides(node
             assert a["client"].addOut(1, 2) == 3
             await until(lambda: "[b] node a is present" in event_texts(b, "PEER_UP"))
         assert event_texts(a, "PEER_UP") == ["[a] node b is present"] * 2
+
+
+async def test_a_client_node_reaches_its_peer_through_a_router_node(node: Any) -> None:
+    async with node("b", mode="router") as (b, _), node("a", mode="client") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        assert a["client"].addOut(20, 22) == 42
+        a["client"].countOut[0](9)
+        await until(lambda: b["server"].counts == [9])
+
+
+COMMANDS = """\
+topology: Commands
+instances:
+  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x100, node: a}
+  eventLogger: {class: components.svc.EventLogger, base_id: 0x200, node: a}
+  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x300, node: a}
+  timeSource:  {class: components.svc.TimeSource, base_id: 0x400, node: a}
+  prmDb:       {class: components.svc.PrmDb, base_id: 0x500, node: a}
+  simManager:  {class: components.mission.SimManager, base_id: 0x1000, node: b}
+  counter:     {class: components.demo.Counter, base_id: 0x2000, node: b}
+patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, time: timeSource, param: prmDb}
+"""
+
+
+Runner = Callable[..., AbstractAsyncContextManager[tuple[Deployment, NodeLink]]]
+
+
+@pytest.fixture
+def services(tmp_path: Path, ports: dict[str, str]) -> Runner:
+    """Node a: the services; node b: components that command, log and read parameters."""
+    path = tmp_path / "commands.yaml"
+    path.write_text(COMMANDS, encoding="utf-8")
+    topology = load_topology(path)
+
+    @asynccontextmanager
+    async def run(name: str, *, wait: bool = True) -> AsyncIterator[tuple[Deployment, NodeLink]]:
+        plan = plan_node(topology, name)
+        others = tuple(e for n, e in ports.items() if n != name)
+        config = NodeConfig(name, listen=(ports[name],), connect=others, wait=5.0)
+        link = NodeLink(topology, plan, config)
+        dep = Deployment(topology, instances=plan.instances, connector=link.attach)
+        async with link:
+            assert not wait or await link.wait_for_peers()
+            async with dep.running():
+                yield dep, link
+
+    return run
+
+
+async def test_commands_cross_nodes_and_register_again_with_a_restarted_dispatcher(
+    services: Runner,
+) -> None:
+    run = services
+    start = 0x1000  # simManager.START, registered from node b
+    async with run("b", wait=False):
+        async with run("a") as (a, _):
+            await until(lambda: start in a["cmdDisp"].table)
+            assert await asyncio.wait_for(a.command(start), 5.0) == CmdResponse.OK
+        async with run("a") as (a, _):  # a new dispatcher: b registers its commands again
+            await until(lambda: start in a["cmdDisp"].table)
+            assert await asyncio.wait_for(a.command(start), 5.0) == CmdResponse.OK
+
+
+async def test_parameters_come_from_the_remote_database_or_default_while_it_is_away(
+    services: Runner,
+) -> None:
+    async with services("b", wait=False) as (b, _):
+        assert b["counter"].STEP.value == 1
+        assert b["counter"].STEP.valid == ParamValid.DEFAULT
+        [text] = event_texts(b, "PARAM_DEFAULTS")
+        assert text.startswith("[b] counter.prmGetOut[0] read no parameter, the defaults are used")
+    async with services("a", wait=False) as (a, _):
+        a["prmDb"].table[0x2000] = serialize(U32, 5)
+        async with services("b") as (b, _):
+            assert (b["counter"].STEP.value, b["counter"].STEP.valid) == (5, ParamValid.VALID)
+            assert event_texts(b, "PARAM_DEFAULTS") == []

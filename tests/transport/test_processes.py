@@ -4,14 +4,19 @@ from __future__ import annotations
 
 import asyncio
 import re
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
+
+import pytest
 
 from fprimepy.core.clock import VirtualClock
 from fprimepy.core.fw import EventRecord
 from fprimepy.topology import Deployment, load_topology
-from tests.transport.conftest import free_port
+from fprimepy.transport import CallTimeoutError, NodeConfig, NodeLink, plan_node
+from tests.transport.conftest import PAIR, free_port
 from tests.transport.nodes import NodeProcess, processes
 
 WATCHED = ("SIGNAL_SENT", "ENV_UPDATE")
@@ -70,7 +75,7 @@ def node_process(team: Path, name: str, ports: dict[str, int]) -> NodeProcess:
         if other != name:
             args += ["--zenoh-connect", f"127.0.0.1:{ports[other]}"]
     if name == "ground":
-        args += ["--serve", f"127.0.0.1:{ports['serve']}"]
+        args += ["--serve", f"127.0.0.1:{ports['serve']}", "--log-dir", "ground-logs"]
     else:
         args += ["--quiet"]
     return NodeProcess(args, team.parent)
@@ -126,6 +131,9 @@ def test_mission_across_three_processes_behaves_as_in_one_process(team: Path) ->
     for node in nodes.values():
         assert "deployment Mission stopped cleanly" in node.output
     assert by_instance(events_of(ground)) == expected
+    telemetry = (team.parent / "ground-logs" / "telemetry.jsonl").read_text(encoding="utf-8")
+    assert '"channel": "resCapExecutor.CurrentRegion"' in telemetry  # robots' telemetry on ground
+    assert '"channel": "resCarExecutor.CurrentState"' in telemetry
     assert "[ground] node rescap is present" in ground.output
     assert "[rescap] node ground is present" in ground.output  # rescap's own event, forwarded
 
@@ -155,3 +163,42 @@ def test_a_robot_killed_and_restarted_rejoins_the_mission(team: Path) -> None:
         ground.wait_for("[ResCap] Environment Sensor Updates: ground_casualty = 0")
         for node in (ground, nodes["rescap"], rescar):
             assert node.stop() == 0, node.output
+
+
+def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(tmp_path: Path) -> None:
+    path = tmp_path / "pair.yaml"
+    path.write_text(PAIR, encoding="utf-8")
+    topology = load_topology(path)
+    a, b = free_port(), free_port()
+    root = Path(__file__).resolve().parents[2]
+    args = ["run", str(path), "--node", "b", "--quiet", "--zenoh-listen", f"127.0.0.1:{b}"]
+    with processes() as started:
+        peer = NodeProcess([*args, "--zenoh-connect", f"127.0.0.1:{a}"], root)
+        started.append(peer)
+
+        async def main() -> None:
+            plan = plan_node(topology, "a")
+            config = NodeConfig(
+                "a", listen=(f"tcp/127.0.0.1:{a}",), connect=(f"tcp/127.0.0.1:{b}",), timeout=0.5
+            )
+            link = NodeLink(topology, plan, config)
+            dep = Deployment(topology, instances=plan.instances, connector=link.attach)
+            async with link, dep.running():
+                assert await link.wait_for_peers(15.0)
+                assert dep["client"].addOut(1, 2) == 3
+                peer.proc.send_signal(signal.SIGSTOP)  # present, but answers nothing
+                try:
+                    start = time.monotonic()
+                    with pytest.raises(
+                        CallTimeoutError,
+                        match=r"server\.addIn\[0\] on node b: no reply within 0.5 s",
+                    ):
+                        dep["client"].addOut(1, 2)
+                    assert time.monotonic() - start < 1.5
+                finally:
+                    peer.proc.send_signal(signal.SIGCONT)
+                await asyncio.sleep(0.2)
+                assert dep["client"].addOut(2, 2) == 4  # and it answers again once it runs
+
+        asyncio.run(main())
+        assert peer.stop() == 0, peer.output
