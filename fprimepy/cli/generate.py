@@ -30,6 +30,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--no-verify", action="store_true", help="do not verify the synthesized strategy"
     )
+    p.add_argument(
+        "--nodes",
+        action="store_true",
+        help="also write distributed.yaml: each robot on its own node (process), services on 'ground'",
+    )
     p.set_defaults(func=_generate)
 
 
@@ -38,6 +43,7 @@ def _generate(args: argparse.Namespace) -> int:
 
     from fprimepy.cli import EXIT_UNREALIZABLE
     from fprimepy.codegen import UnrealizableSpec, clean, generate, generate_team, is_team_file
+    from fprimepy.codegen.generate import record_generated
     from fprimepy.errors import InputError
 
     console = Console(highlight=False)
@@ -76,8 +82,20 @@ def _generate(args: argparse.Namespace) -> int:
         Console(stderr=True).print(exc.diagnosis)
         return EXIT_UNREALIZABLE
     for result in results:
-        console.print(f"mission {result.mission}: wrote {len(result.written)} file(s) into {folder}")
+        console.print(
+            f"mission {result.mission}: wrote {len(result.written)} file(s) into {folder}"
+        )
         if result.kept:
             console.print(f"kept user code: {', '.join(result.kept)}")
     console.print(f"run it: fprimepy run {folder / 'topology.yaml'}")
+    if args.nodes:
+        from fprimepy.transport import assign_nodes
+
+        split = folder / "distributed.yaml"
+        nodes = assign_nodes(folder / "topology.yaml", split)
+        record_generated(folder, [split.name, split.with_suffix(".nodes.yaml").name])
+        names = sorted(set(nodes.values()))
+        console.print(
+            f"nodes {', '.join(names)}: fprimepy run {split} --node NAME (one process each)"
+        )
     return 0

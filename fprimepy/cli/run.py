@@ -85,8 +85,12 @@ def _run(args: argparse.Namespace) -> int:
         from fprimepy.gds.runoptions import run_with_ground
 
         try:
-            ground = run_with_ground(deployment, args, deployment.run(args.duration), console)
-            await run_with_transport(deployment, args, ground, console)
+            await run_with_transport(
+                deployment,
+                args,
+                lambda: run_with_ground(deployment, args, deployment.run(args.duration), console),
+                console,
+            )
         finally:
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.remove_signal_handler(sig)

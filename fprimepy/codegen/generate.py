@@ -35,7 +35,15 @@ from fprimepy.files import write_atomic
 from fprimepy.logic import Automaton
 from fprimepy.logic.serial import formula_to_data
 
-__all__ = ("GenerationResult", "Mode", "UnrealizableSpec", "clean", "generate", "write_shared")
+__all__ = (
+    "GenerationResult",
+    "Mode",
+    "UnrealizableSpec",
+    "clean",
+    "generate",
+    "record_generated",
+    "write_shared",
+)
 
 Mode = Literal["overwrite", "append", "clean"]
 Semantics = Literal["standard", "robotics"]
@@ -281,6 +289,17 @@ def write_shared(folder: Path, manifest: Manifest) -> list[str]:
     manifest.shared = sorted(shared)
     _write(folder / MANIFEST, manifest.to_yaml())
     return sorted(shared)
+
+
+def record_generated(folder: Path, files: list[str]) -> None:
+    """Add files made beside the deployment (e.g. its node split) to what ``clean`` removes."""
+    manifest = Manifest.read(folder)
+    if manifest is None:
+        raise InputError(
+            f"{folder} is not a fprimepy deployment (no {MANIFEST})", Location(str(folder))
+        )
+    manifest.shared = sorted({*manifest.shared, *files})
+    _write(folder / MANIFEST, manifest.to_yaml())
 
 
 def _apply_links(folder: Path, manifest: Manifest) -> None:

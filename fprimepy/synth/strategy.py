@@ -38,7 +38,7 @@ __all__ = ("Case", "Preference", "SymbolicStrategy", "build_strategy", "enumerat
 
 Preference: TypeAlias = Literal["progress", "reuse"]
 
-_CANDIDATES = 64
+_CANDIDATES = 16
 """At most this many system moves are compared per (state, env move) when choosing one."""
 
 
@@ -189,7 +189,7 @@ def enumerate_automaton(
     Per (state, env move) ONE system move is kept: a move into a state already in the automaton
     when there is one; otherwise ``prefer="progress"`` takes a move that reaches the pursued goal
     (satisfying the most goals at once), ``prefer="reuse"`` a move that keeps the goal counter
-    (fewer counter values). Measured: grid 16x16 1,560 states with "progress" vs 1,796 with
+    (fewer counter values). Measured: grid 16x16 1,574 states with "progress" vs 1,798 with
     "reuse"; GenBuf 5 13,742 vs 8,503.
 
     Raises:
@@ -238,13 +238,24 @@ def enumerate_automaton(
         return rank, n_goals
 
     def choose(
-        here: dict[str, bool], rank: int, x_next: dict[str, bool], options: Node
+        here: dict[str, bool],
+        rank: int,
+        x_next: dict[str, bool],
+        options: Node,
+        goal_here: Node,
+        next_goal_here: Node,
     ) -> tuple[dict[str, bool], int] | None:
         """ONE system move: into a state already in the automaton when possible (a move that
         reaches the goal first), else the move satisfying the most goals at once."""
-        known_values = here | x_next
-        goal_now = {v: known_values[v] for v in supports[rank] if v in known_values}
-        reached = _let(bdd, goal_now, g.sys_goals[rank]) & options
+        reached = _let(bdd, x_next, goal_here) & options
+        if reached != bdd.false:
+            # fast path, symbolically: a move that reaches this goal but not the next one lands
+            # on counter rank + 1; is such a state already in the automaton?
+            after = (rank + 1) % n_goals
+            lands = reached if n_goals == 1 else reached & ~_let(bdd, x_next, next_goal_here)
+            known = lands & _let(bdd, x_next, visited[after])
+            if known != bdd.false:
+                return _one(known), after
         moved: list[tuple[int, dict[str, bool], int]] = []
         for y_next in _first(bdd, reached, sys_p, _CANDIDATES):
             new_rank, progress = advance(rank, here | x_next | y_next)
@@ -290,10 +301,17 @@ def enumerate_automaton(
             for x_next in _assignments(bdd, when & legal, env_p)
         ]
         moves.sort(key=lambda move: tuple(move[0][v] for v in env_p))
+        goal_here = _let(bdd, {v: here[v] for v in supports[rank] if v in here}, g.sys_goals[rank])
+        after = (rank + 1) % n_goals
+        next_goal_here = _let(
+            bdd, {v: here[v] for v in supports[after] if v in here}, g.sys_goals[after]
+        )
+        targets: dict[int, Node] = {}
         for x_next, index in moves:
-            target = strategy.cases[rank][index].target
-            options = _let(bdd, x_next, sys_here) & _let(bdd, here | x_next, target)
-            picked = choose(here, rank, x_next, options)
+            if index not in targets:
+                targets[index] = sys_here & _let(bdd, here, strategy.cases[rank][index].target)
+            options = _let(bdd, x_next, targets[index])
+            picked = choose(here, rank, x_next, options, goal_here, next_goal_here)
             if picked is not None:
                 xs = {unprime[k]: b for k, b in x_next.items()}
                 successors[sid].append(state_id(xs, picked[0], picked[1]))

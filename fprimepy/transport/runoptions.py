@@ -6,8 +6,7 @@ instances and carries every connection to another node over Zenoh; ``--zenoh-mod
 from __future__ import annotations
 
 import argparse
-import inspect
-from collections.abc import Awaitable
+from collections.abc import Awaitable, Callable
 from typing import Any, TypeVar
 
 from fprimepy.errors import InputError
@@ -122,21 +121,22 @@ def node_options(topology: Any, args: argparse.Namespace, console: Any = None) -
 
 
 async def run_with_transport(
-    deployment: Any, args: argparse.Namespace, body: Awaitable[T], console: Any = None
+    deployment: Any,
+    args: argparse.Namespace,
+    body: Callable[[], Awaitable[T]],
+    console: Any = None,
 ) -> T:
-    """Await ``body`` with the node's link open (none without --node: just ``body``)."""
+    """Await ``body()`` with the node's link open (without --node: just ``body()``).
+
+    ``body`` is called only once the link is open, so nothing is left un-awaited when it cannot
+    open (a busy port, say).
+    """
     from fprimepy.transport.link import link_of
 
     link = link_of(deployment)
     if link is None:
-        return await body
-    try:
-        await link.__aenter__()
-    except BaseException:
-        if inspect.iscoroutine(body):
-            body.close()  # never started
-        raise
-    try:
+        return await body()
+    async with link:
         if link.plan.peers and not await link.wait_for_peers():
             missing = [p for p in link.plan.peers if not link.present.get(p, False)]
             if console is not None:
@@ -144,6 +144,4 @@ async def run_with_transport(
                     f"[yellow]transport: starting without node(s) {', '.join(missing)} "
                     f"(not present after {link.config.wait:g} s)[/yellow]"
                 )
-        return await body
-    finally:
-        await link.close()
+        return await body()

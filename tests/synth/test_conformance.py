@@ -1,7 +1,7 @@
 """One conformance suite, run on both BDD backends: the verdicts and strategies must not depend on it.
 
-The big corpus games run only in ``tools/bench/synth.py``; here the small ones (and, on CUDD, the
-medium ones) pin the corpus README's verdicts.
+The biggest corpus games run only in ``tools/bench/synth.py``; here the small ones (and, on CUDD,
+the medium ones) pin the corpus README's verdicts.
 """
 
 from __future__ import annotations
@@ -65,10 +65,13 @@ HAND_GAMES: dict[str, tuple[GR1Game, bool, bool]] = {
 SMALL_CORPUS = {"grid_4x4_k2": True, "grid_4x4_k2_unreal": False}
 MEDIUM_CORPUS = {
     "grid_8x8_k2": True,
+    "grid_16x16_k2": True,
     "amba_ahb_realizable_amba_ahb_1": True,
+    "amba_ahb_realizable_amba_ahb_2": True,
     "gen_buf_realizable_5_genbuf": True,
     "gen_buf_realizable_10_genbuf": True,
 }
+# amba_ahb_3 (about 4 s) and gen_buf_20 (about 1.5 s) run only in tools/bench/synth.py
 
 
 @pytest.fixture(params=BACKENDS)
@@ -101,10 +104,8 @@ def test_small_corpus_verdict(name: str, backend: str, check_strategy: Checker) 
 
 @pytest.mark.parametrize("name", sorted(MEDIUM_CORPUS))
 def test_medium_corpus_verdict_on_cudd(name: str) -> None:
-    assert (
-        solve(read_game_json(CORPUS / f"{name}.json"), backend="cudd").realizable
-        == (MEDIUM_CORPUS[name])
-    )
+    path = CORPUS / f"{name}.json"
+    assert solve(read_game_json(path), backend="cudd").realizable == MEDIUM_CORPUS[name]
 
 
 @pytest.mark.parametrize(("name", "winning"), [("trap_at_start", 2), ("door_with_fair_env", 4)])

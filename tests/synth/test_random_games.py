@@ -27,7 +27,7 @@ from fprimepy.logic import (
     Var,
 )
 from fprimepy.logic.formula import evaluate
-from fprimepy.synth import solve
+from fprimepy.synth import Semantics, solve
 
 State = tuple[bool, ...]
 
@@ -36,7 +36,8 @@ def random_formula(
     rng: random.Random, names: list[str], next_names: list[str], depth: int
 ) -> Formula:
     if depth == 0 or rng.random() < 0.25:
-        pool: list[Formula] = [Var(n) for n in names] + [Next(Var(n)) for n in next_names]
+        pool: list[Formula] = [Var(n) for n in names]
+        pool += [Next(Var(n)) for n in next_names]
         leaf = rng.choice(pool) if pool else TRUE
         return Not(leaf) if rng.random() < 0.4 else leaf
     kind = rng.randrange(4)
@@ -157,8 +158,9 @@ SEEDS = range(60)
 def test_bdd_solver_agrees_with_explicit_solver(seed: int, check_strategy: Checker) -> None:
     game = random_game(seed)
     winning = explicit_winning(game)
+    semantics: Semantics
     for semantics in ("standard", "robotics"):
-        solution = solve(game, semantics=semantics)  # type: ignore[arg-type]
+        solution = solve(game, semantics=semantics)
         g = solution.symbolic
         names = g.unprimed
         bdd_winning = {

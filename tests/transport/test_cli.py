@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 from pathlib import Path
 
 import pytest
@@ -54,3 +55,17 @@ def test_a_node_cannot_run_on_virtual_time(
 ) -> None:
     assert main(["run", str(pair_file), "--node", "a", "--virtual-time"]) == 2
     assert "a virtual clock cannot be shared between processes" in capsys.readouterr().err
+
+
+def test_a_busy_listen_port_is_a_clear_failure(
+    pair_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        args = ["run", str(pair_file), "--node", "b", "--zenoh-listen", f"127.0.0.1:{port}"]
+        assert main([*args, "--duration", "0"]) == 1
+    err = capsys.readouterr().err
+    assert f"node b: cannot open the Zenoh session (listen tcp/127.0.0.1:{port})" in err
+    assert "Address already in use" in err

@@ -41,8 +41,9 @@ async def test_remote_handler_exception_is_a_clear_error_not_an_empty_reply(node
 
 
 async def test_sync_call_back_into_the_calling_node_does_not_deadlock(node: Any) -> None:
-    async with node("b"), node("a") as (a, link):
+    async with node("b") as (_, b_link), node("a") as (a, link):
         assert await link.wait_for_peers(5.0)
+        assert await b_link.wait_for_peers(5.0)  # b calls back into a
         assert a["client"].addOut(-4, 10) == 15  # server asks helper (node a) for 4 + 1
         assert a["helper"].echoed == [4]
 

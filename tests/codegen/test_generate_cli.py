@@ -1,0 +1,42 @@
+"""``fprimepy generate`` on the command line: a team with its node split, then clean."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from fprimepy.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+TEAM = ROOT / "specs" / "rescap-rescar" / "team.yaml"
+
+
+def test_generate_a_team_with_nodes_then_clean(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    folder = tmp_path / "dep"
+    assert main(["generate", str(TEAM), "--deployment", str(folder), "--nodes", "--no-verify"]) == 0
+    out = capsys.readouterr().out
+    assert "team rescue: 2 robots, 2 link(s)" in out
+    split = yaml.safe_load((folder / "distributed.yaml").read_text())
+    assert split["instances"]["resCapExecutor"]["node"] == "rescap"
+    assert split["instances"]["resCarExecutor"]["node"] == "rescar"
+    assert split["instances"]["cmdDisp"]["node"] == "ground"
+    assert main(["generate", "--mode", "clean", "--deployment", str(folder)]) == 0
+    left = sorted(str(p.relative_to(folder)) for p in folder.rglob("*.py"))
+    assert left == [
+        "rescap/actions/attack.py",
+        "rescap/actions/attack_over.py",
+        "rescap/actions/take_photo.py",
+        "rescar/actions/any_region.py",
+    ]
+    assert not (folder / "distributed.yaml").exists()
+
+
+def test_clean_of_a_folder_that_is_not_a_deployment_exits_two(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["generate", "--mode", "clean", "--deployment", str(tmp_path)]) == 2
+    assert "is not a fprimepy deployment" in capsys.readouterr().err
