@@ -19,8 +19,17 @@ Implementation choices (each measured on the corpus, see ``tools/bench/synth.py`
   assumption i) starts from its value in the previous round instead of TRUE. Sound because ``Z``
   only shrinks, so every ``X[j][r][i]`` only shrinks; the iteration ``X := X & cpre(..X..)`` from
   any start above the greatest fixpoint reaches exactly it.
+* ``nu X`` inside ``Z``: every ``X`` iteration starts from ``Z`` (and the recycled value), i.e.
+  computes ``nu X. Z & cpre(...)``. Sound: at the fixpoint every state of an ``X`` is winning
+  (from it the system reaches ``J^s_j & Z`` or waits in ``!J^e_i`` forever), so the restriction
+  changes nothing there, and the restricted operator is still monotone on the way down.
 * Early exit (unrealizable): ``Z`` only shrinks, so once the initial condition fails for the
   current ``Z`` it fails for the final one.
+
+Measured (work counts, ``X`` steps): recycling 437 -> 310 on AMBA 2, 768 -> 644 on GenBuf 20;
+``nu X`` inside ``Z`` then 288 -> 207 and 644 -> 414; CUDD sifting is indispensable (AMBA 2
+0.33 s with it, 5.8 s without; GenBuf 5 0.035 s vs 23.6 s), keeping ``x, x'`` grouped during
+sifting saves another 1.3-1.8x on GenBuf/AMBA.
 * ``cpre`` is one relational product ``\\E y'`` (CUDD ``Cudd_bddAndAbstract``) and one
   ``\\A x'`` fused with the implication (``or_forall``), each quantifying a player's primed
   variables in one call.
