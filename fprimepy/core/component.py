@@ -89,6 +89,7 @@ class Component:
         self._clock: Clock | None = None
         self._guard_held = False
         self._stopping = False
+        self._awaiting_handler = False  # an async handler is in progress on the component's task
         self._started = False
         self._blocked_on: list[MessageQueue] = []
         self.current_command: tuple[int, int] | None = None
@@ -333,7 +334,11 @@ class Component:
                 func, args, name = q.pop()
                 pending = self._call(func, args, name)
                 if pending is not None:
-                    await pending
+                    self._awaiting_handler = True
+                    try:
+                        await pending
+                    finally:
+                        self._awaiting_handler = False
                 if self._blocked_on:
                     await self._wait_unblocked()
             if self._stopping:

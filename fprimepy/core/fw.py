@@ -70,8 +70,8 @@ class Time:
 
     @classmethod
     def from_float(cls, t: float, *, base: int = 2) -> Time:
-        whole = int(t)
-        return cls(whole, round((t - whole) * 1_000_000) % 1_000_000, base)
+        micros = round(t * 1_000_000)  # round the whole first: 8.99999999 s is 9.000000 s
+        return cls(micros // 1_000_000, micros % 1_000_000, base)
 
     def __float__(self) -> float:
         return self.seconds + self.useconds / 1_000_000

@@ -270,7 +270,9 @@ def render_trajectories(world: World, path: str | os.PathLike[str], *, title: st
     side = figure.add_axes((0.68, 0.07, 0.31, 0.86))
     side.axis("off")
     side.legend(handles=handles, loc="upper left", fontsize=8, frameon=False)
-    shown = notes[:40] + ([f"... and {len(notes) - 40} more"] if len(notes) > 40 else [])
+    aircraft = {n: v for n, v in world.vehicles.items() if v.kind == "quadrotor" and v.samples}
+    room = 24 if aircraft else 44  # lines of notes above the altitude panel
+    shown = notes[:room] + ([f"... and {len(notes) - room} more"] if len(notes) > room else [])
     side.text(
         0.0,
         0.70,
@@ -282,8 +284,30 @@ def render_trajectories(world: World, path: str | os.PathLike[str], *, title: st
         transform=side.transAxes,
         parse_math=False,
     )
+    if aircraft:
+        _altitudes(figure.add_axes((0.71, 0.09, 0.27, 0.2)), world, aircraft, colours)
     figure.suptitle(title or "trajectories", fontsize=12, x=0.35)
     return _save(figure, Path(path))
+
+
+def _altitudes(
+    ax: Axes, world: World, aircraft: dict[str, Vehicle], colours: dict[str, str]
+) -> None:
+    """The aircraft's altitude over time, with the sensor changes as vertical lines."""
+    for name, vehicle in aircraft.items():
+        ax.plot(
+            [s.t for s in vehicle.samples],
+            [s.z for s in vehicle.samples],
+            color=colours[name],
+            lw=1.5,
+        )
+    for mark in world.marks:
+        if mark.kind == "env" and mark.vehicle in aircraft:
+            ax.axvline(mark.t, color="crimson", lw=0.8, ls=":")
+    ax.set_title("altitude (m); dotted: sensor changes", fontsize=8)
+    ax.set_xlabel("t (s)", fontsize=7)
+    ax.tick_params(labelsize=7)
+    ax.set_ylim(bottom=0)
 
 
 def _arrows(ax: Axes, samples: list[Sample], colour: str) -> None:

@@ -308,25 +308,6 @@ def _label(record: EventRecord, robot: Robot) -> str:
     return record.text.replace(">> ", "").replace(f"[{robot.title}] ", "").rstrip(".")
 
 
-def _fresh_imports(sim: Simulation) -> None:
-    """Make this deployment's generated modules the ones imported.
-
-    Generated deployments all have a ``global_control`` module and name their mission packages
-    after the missions (``rescap``); a second deployment loaded in the same process would get the
-    first one's modules from ``sys.modules``. Forget them, and put this folder first on the path.
-    """
-    import sys
-
-    names = ("global_control", *(r.name for r in sim.robots))
-    for module in list(sys.modules):
-        if any(module == n or module.startswith(f"{n}.") for n in names):
-            del sys.modules[module]
-    folder = str(sim.topology_path.resolve().parent)
-    while folder in sys.path:
-        sys.path.remove(folder)
-    sys.path.insert(0, folder)
-
-
 async def _run(
     sim: Simulation,
     on_event: Callable[[EventRecord], None] | None,
@@ -336,17 +317,26 @@ async def _run(
     from fprimepy.core.clock import RealClock, VirtualClock
     from fprimepy.topology import Deployment, load_topology
 
-    _fresh_imports(sim)
     topology = load_topology(sim.topology_path)
     clock = RealClock() if real_time else VirtualClock(autojump=True)
     deployment = Deployment(topology, clock=clock, overrides=sim.overrides)
     world, robots = sim.world, sim.robots
+    taking_off: set[str] = set()  # robots that started and have not finished their Start
+    settled = asyncio.Event()
+    settled.set()
 
     def listen(record: EventRecord) -> None:
         events.append(record)
         robot = _robot_of(record.instance, robots)
         if robot is not None:
             now = clock.now()
+            if record.name == "START_RECV":
+                taking_off.add(robot.title)
+                settled.clear()
+            elif record.name == "STARTFINISHED":
+                taking_off.discard(robot.title)
+                if not taking_off:
+                    settled.set()
             if record.name == "ENV_UPDATE":
                 _, sensor, value = record.args
                 world.env.append(EnvChange(now, robot.title, str(sensor), bool(value)))
@@ -368,6 +358,9 @@ async def _run(
                         world.env.append(EnvChange(clock.now(), robot.title, sensor, value))
                 await deployment.command("envManager.SET_ENV", [sensor, value])
         await clock.sleep_until(sim.scenario.duration)
+        # a robot stopped while it takes off would never end its step (the executor waits for its
+        # Start, whose task the stop cancels): end only once every started robot is airborne
+        await settled.wait()
         await deployment.command("simManager.PAUSE")
         await clock.sleep(0.1)
         return clock.now()

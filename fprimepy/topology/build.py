@@ -141,9 +141,14 @@ def load_topology(path: Path | str) -> Topology:
     spec, direct, raw = load_topology_spec(path)
     source = spec.source
     folder = str(Path(source).resolve().parent)
-    for extra in (folder, str(Path.cwd())):
-        if extra not in sys.path:
-            sys.path.insert(0, extra)
+    if str(Path.cwd()) not in sys.path:
+        sys.path.insert(0, str(Path.cwd()))
+    while folder in sys.path:  # this topology's folder first: its packages win over others'
+        sys.path.remove(folder)
+    sys.path.insert(0, folder)
+    _forget_modules_of_other_folders(
+        Path(folder), {i.class_.split(".")[0] for i in spec.instances.values()}
+    )
     classes = {
         name: _resolve(name, ispec.class_, source, raw) for name, ispec in spec.instances.items()
     }
@@ -157,6 +162,21 @@ def load_topology(path: Path | str) -> Topology:
     graph = _graph(spec, models, connections)
     _check_sync_cycles(graph, models, source)
     return Topology(spec, classes, connections, graph)
+
+
+def _forget_modules_of_other_folders(folder: Path, packages: set[str]) -> None:
+    """Two deployments may both have a ``global_control`` or a ``rescap`` package: when the topology's
+    folder holds one, drop a same-named module imported from elsewhere, so this folder's is used."""
+    for package in packages:
+        here = folder / package
+        if not (here.with_suffix(".py").exists() or (here / "__init__.py").exists()):
+            continue
+        loaded = sys.modules.get(package)
+        origin = getattr(loaded, "__file__", None)
+        if loaded is None or (origin is not None and Path(origin).resolve().is_relative_to(folder)):
+            continue
+        for name in [m for m in sys.modules if m == package or m.startswith(package + ".")]:
+            del sys.modules[name]
 
 
 def _suggest(name: str, known: Iterable[str]) -> str:

@@ -222,6 +222,11 @@ class Deployment:
         await self._drain()
         for component in self.instances.values():
             component._request_stop()
+        # an async handler still waiting (on a timer, on an action) will not finish now that timers
+        # and spawned tasks are gone: cancel it, so stopping never hangs
+        for name, task in self._active.items():
+            if self.instances[name]._awaiting_handler:
+                task.cancel()
         if self._active:
             await asyncio.gather(*self._active.values(), return_exceptions=True)
         self._active.clear()

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
@@ -28,12 +27,6 @@ def rescap_deployment(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def run_with(folder: Path) -> Deployment:
-    for name in [
-        m
-        for m in sys.modules
-        if m == "global_control" or m.startswith("rescap") or m.startswith("rescar")
-    ]:
-        del sys.modules[name]
     return Deployment(load_topology(folder / "topology.yaml"), clock=VirtualClock(autojump=True))
 
 

@@ -103,12 +103,24 @@ def test_a_mission_file_without_a_scenario_is_refused(
     assert "no scenario (give --scenario FILE)" in capsys.readouterr().err
 
 
-def test_real_time_follows_the_wall_clock(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
+def test_real_time_follows_the_wall_clock(tmp_path: Path) -> None:
     from fprimepy.sim.demos import run_demo
 
-    result = run_demo("alarm", tmp_path, duration=1.5, real_time=True, gif=False, strategy=False)
-    assert 1.5 <= result.simulated < 2.5
-    assert result.wall >= 1.4
-    assert result.events_named("START_RECV")  # the robots started at 1 s
+    ground = tmp_path / "ground.yaml"  # no take-off to wait for: a ground robot starts in 1 s
+    ground.write_text(
+        "robots:\n  Patrol: {vehicle: ground}\n  Alarm: {vehicle: ground}\n", encoding="utf-8"
+    )
+    result = run_demo(
+        "alarm", tmp_path, scenario=ground, duration=2.5, real_time=True, gif=False, strategy=False
+    )
+    assert 2.5 <= result.simulated < 3.0
+    assert result.wall >= 2.4
+    assert len(result.events_named("STARTFINISHED")) == 2
+
+
+def test_a_run_shorter_than_the_take_off_ends_once_the_drones_are_up(tmp_path: Path) -> None:
+    from fprimepy.sim.demos import run_demo
+
+    result = run_demo("rescap", tmp_path, duration=3, trajectories=False, gif=False, strategy=False)
+    (up,) = result.events_named("STARTFINISHED")
+    assert float(up.time) == 9.0 and result.events[-1].name == "STOP_RECV"

@@ -182,3 +182,41 @@ async def test_a_component_failing_to_start_is_named(tmp_path: Path) -> None:
         async with dep.running():
             pass
     assert info.group_contains(StartError, match=r"bad failed to start: OSError: no device")
+
+
+def test_two_deployments_with_same_named_packages_each_load_their_own(tmp_path: Path) -> None:
+    for folder, value in (("one", 1), ("two", 2)):
+        (tmp_path / folder / "local").mkdir(parents=True)
+        (tmp_path / folder / "local" / "__init__.py").write_text(
+            f"from components.demo import Counter\n\n\nclass Local(Counter):\n    VALUE = {value}\n"
+        )
+        (tmp_path / folder / "top.yaml").write_text(
+            "topology: T\ninstances:\n"
+            "  cmdDisp: {class: components.svc.CommandDispatcher, base_id: 0x100}\n"
+            "  eventLogger: {class: components.svc.EventLogger, base_id: 0x200}\n"
+            "  tlmStore: {class: components.svc.TelemetryStore, base_id: 0x300}\n"
+            "  prmDb: {class: components.svc.PrmDb, base_id: 0x400}\n"
+            "  local: {class: local.Local, base_id: 0x1000}\n"
+            "patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, param: prmDb}\n"
+        )
+    first = load_topology(tmp_path / "one" / "top.yaml").classes["local"]
+    second = load_topology(tmp_path / "two" / "top.yaml").classes["local"]
+    assert (first.VALUE, second.VALUE) == (1, 2)  # type: ignore[attr-defined]
+
+
+async def test_stopping_while_an_async_handler_waits_does_not_hang(tmp_path: Path) -> None:
+    path = tmp_path / "slow.yaml"
+    path.write_text(
+        "topology: Slow\nclock: virtual\ninstances:\n"
+        "  cmdDisp: {class: components.svc.CommandDispatcher, base_id: 0x100}\n"
+        "  eventLogger: {class: components.svc.EventLogger, base_id: 0x200}\n"
+        "  tlmStore: {class: components.svc.TelemetryStore, base_id: 0x300}\n"
+        "  prmDb: {class: components.svc.PrmDb, base_id: 0x400}\n"
+        "  thermo: {class: tests.core.parts.Thermostat, base_id: 0x1000}\n"
+        "patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, param: prmDb}\n"
+    )
+    dep = Deployment(load_topology(path))
+    async with dep.running():
+        future = dep["cmdDisp"].submit(dep.command_entry("thermo.SLOW").opcode, [1e6])  # type: ignore[attr-defined]
+        await dep.clock.sleep(1.0)
+    assert not future.done() or future.cancelled() or future.result() is not None
