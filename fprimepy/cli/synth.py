@@ -52,7 +52,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--semantics",
         choices=("standard", "robotics"),
-        default="standard",
+        default=None,
         help="initial states: standard (slugs's default) or robotics (LTLMoP's)",
     )
     p.add_argument(
@@ -108,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from fprimepy.cli import EXIT_FAILURE, EXIT_OK, EXIT_UNREALIZABLE
+    from fprimepy.cli._semantics import semantics_for
     from fprimepy.synth import solve
 
     console = Console(highlight=False, soft_wrap=True)
@@ -120,6 +121,7 @@ def run(args: argparse.Namespace) -> int:
     if positional and (args.slugsin or args.json):
         raise InputError("synth: give either SPEC or --slugsin/--json, not both")
     game = _load_game(args, positional[0] if positional else None)
+    args.semantics = semantics_for(args.semantics, positional[0] if positional else None)
     if explain:
         from fprimepy.synth.diagnosis import explain as explain_game
 

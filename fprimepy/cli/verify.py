@@ -39,7 +39,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--semantics",
         choices=("standard", "robotics"),
-        default="standard",
+        default=None,
         help="initial-state semantics: standard (slugs's default) or robotics (LTLMoP's)",
     )
     p.add_argument(
@@ -72,6 +72,7 @@ def _load_game(path: Path) -> GR1Game:
 def _handle(args: argparse.Namespace) -> int:
     from rich.console import Console
 
+    from fprimepy.cli._semantics import semantics_for
     from fprimepy.synth.formats import read_automaton
     from fprimepy.verify import DEFAULT_LIMIT, verify
 
@@ -91,6 +92,7 @@ def _handle(args: argparse.Namespace) -> int:
             "this is an environment counterstrategy (ranks '(i,j)'), not a strategy",
             Location(str(strategy)),
         )
+    args.semantics = semantics_for(args.semantics, None if args.slugsin else files[0])
     limit = DEFAULT_LIMIT if args.limit is None else args.limit
     if limit < 1:
         raise InputError(f"--limit must be positive, not {limit}")
