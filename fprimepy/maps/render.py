@@ -18,16 +18,17 @@ from fprimepy.errors import InputError, Location
 from fprimepy.files import atomic_path
 from fprimepy.maps.types import Color, Decomposition, RegionMap
 
-__all__ = ("render_map",)
+__all__ = ("polygon_patch", "render_map", "rgb_of")
 
 _FREE_SPACE = (0.93, 0.93, 0.93)
 
 
-def _rgb(color: Color) -> tuple[float, float, float]:
+def rgb_of(color: Color) -> tuple[float, float, float]:
+    """A 0-255 RGB colour as matplotlib's 0-1 floats."""
     return (color[0] / 255, color[1] / 255, color[2] / 255)
 
 
-def _patch(polygon: Polygon, **style: object) -> PathPatch:
+def polygon_patch(polygon: Polygon, **style: object) -> PathPatch:
     vertices: list[tuple[float, float]] = []
     codes: list[Any] = []
     for ring in (polygon.exterior, *polygon.interiors):
@@ -44,7 +45,7 @@ def _frame(ax: Axes, region_map: RegionMap, title: str) -> None:
     ax.set_xlabel(region_map.units, fontsize=8)
     if region_map.boundary is not None:
         ax.add_patch(
-            _patch(region_map.boundary.polygon, facecolor="white", edgecolor="black", lw=1.5)
+            polygon_patch(region_map.boundary.polygon, facecolor="white", edgecolor="black", lw=1.5)
         )
     ax.autoscale_view()
 
@@ -61,11 +62,11 @@ def _draw_regions(ax: Axes, region_map: RegionMap) -> None:
             }
         else:
             style = {
-                "facecolor": (*_rgb(region.color), 0.35),
-                "edgecolor": _rgb(region.color),
+                "facecolor": (*rgb_of(region.color), 0.35),
+                "edgecolor": rgb_of(region.color),
                 "lw": 1.8,
             }
-        ax.add_patch(_patch(region.polygon, **style))
+        ax.add_patch(polygon_patch(region.polygon, **style))
     for region in region_map.regions:
         point = region.polygon.representative_point()
         ax.annotate(
@@ -85,7 +86,7 @@ def _draw_pieces(ax: Axes, decomposition: Decomposition, route: Sequence[str]) -
     region_map = decomposition.region_map
     kind = "decomposition" if decomposition.decomposed else "regions as pieces"
     _frame(ax, region_map, f"{kind}: {len(decomposition.pieces)} pieces")
-    colors = {r.name: _rgb(r.color) for r in region_map.regions}
+    colors = {r.name: rgb_of(r.color) for r in region_map.regions}
     for piece in decomposition.pieces:
         names = region_map.ordered(piece.regions)
         if names:
@@ -94,10 +95,10 @@ def _draw_pieces(ax: Axes, decomposition: Decomposition, route: Sequence[str]) -
             face: tuple[float, ...] = (*mean, 0.3)
         else:
             face = (*_FREE_SPACE, 1.0)
-        ax.add_patch(_patch(piece.polygon, facecolor=face, edgecolor="black", lw=0.8))
+        ax.add_patch(polygon_patch(piece.polygon, facecolor=face, edgecolor="black", lw=0.8))
     for obstacle in region_map.obstacles:
         ax.add_patch(
-            _patch(obstacle.polygon, facecolor="none", edgecolor="0.4", hatch="///", lw=0.5)
+            polygon_patch(obstacle.polygon, facecolor="none", edgecolor="0.4", hatch="///", lw=0.5)
         )
     for piece in decomposition.pieces:
         names = region_map.ordered(piece.regions)

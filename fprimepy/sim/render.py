@@ -17,18 +17,17 @@ import bisect
 import itertools
 import math
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, PathPatch
-from matplotlib.path import Path as MplPath
-from shapely.geometry import Polygon
+from matplotlib.patches import Circle
 
+from fprimepy.files import atomic_path
 from fprimepy.logic import Automaton
 from fprimepy.maps import Decomposition
+from fprimepy.maps.render import polygon_patch, rgb_of
 from fprimepy.sim.vehicles import Sample, Vehicle
 from fprimepy.sim.world import World
 
@@ -57,39 +56,9 @@ _ROBOT_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#17bec
 _LABELLED = ("env", "action", "photo", "signal", "work", "stopped")
 
 
-def _rgb(color: tuple[int, int, int]) -> tuple[float, float, float]:
-    return (color[0] / 255, color[1] / 255, color[2] / 255)
-
-
-def _patch(polygon: Polygon, **style: Any) -> PathPatch:
-    vertices: list[tuple[float, float]] = []
-    codes: list[Any] = []
-    for ring in (polygon.exterior, *polygon.interiors):
-        coords = [(float(x), float(y)) for x, y in ring.coords]
-        vertices.extend(coords)
-        codes.extend([MplPath.MOVETO] + [MplPath.LINETO] * (len(coords) - 2) + [MplPath.CLOSEPOLY])
-    return PathPatch(MplPath(vertices, codes), **style)
-
-
-def _temporary(path: Path) -> str:
-    """A new file beside ``path``, readable as any file the user creates (mkstemp makes it 0600)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(suffix=path.suffix, dir=path.parent)
-    os.close(handle)
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(temporary, 0o666 & ~mask)
-    return temporary
-
-
 def _save(figure: Figure, path: Path, fmt: str = "png") -> Path:
-    temporary = _temporary(path)
-    try:
+    with atomic_path(path) as temporary:
         figure.savefig(temporary, format=fmt)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
     return path
 
 
@@ -102,11 +71,11 @@ def draw_map(
 ) -> None:
     """The pieces, tinted by their regions; avoided regions hatched red; obstacles grey."""
     region_map = decomposition.region_map
-    colours = {r.name: _rgb(r.color) for r in region_map.regions}
+    colours = {r.name: rgb_of(r.color) for r in region_map.regions}
     ax.set_aspect("equal")
     if region_map.boundary is not None:
         ax.add_patch(
-            _patch(region_map.boundary.polygon, facecolor="white", edgecolor="black", lw=1.5)
+            polygon_patch(region_map.boundary.polygon, facecolor="white", edgecolor="black", lw=1.5)
         )
     for piece in decomposition.pieces:
         names = [
@@ -117,11 +86,11 @@ def draw_map(
             face: tuple[float, ...] = (*mean, 0.22)
         else:
             face = (0.93, 0.93, 0.93, 1.0)
-        ax.add_patch(_patch(piece.polygon, facecolor=face, edgecolor="0.55", lw=0.6))
+        ax.add_patch(polygon_patch(piece.polygon, facecolor=face, edgecolor="0.55", lw=0.6))
     for region in region_map.regions:
         if region.name in avoided:
             ax.add_patch(
-                _patch(
+                polygon_patch(
                     region.polygon,
                     facecolor=(0.8, 0.1, 0.1, 0.10),
                     edgecolor="crimson",
@@ -131,7 +100,7 @@ def draw_map(
             )
         elif region.obstacle:
             ax.add_patch(
-                _patch(
+                polygon_patch(
                     region.polygon,
                     facecolor=(0.35, 0.35, 0.35, 0.6),
                     edgecolor="black",
@@ -452,8 +421,7 @@ def render_animation(
             )
         frames.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
     target = Path(path)
-    temporary = _temporary(target)
-    try:
+    with atomic_path(target) as temporary:
         frames[0].save(
             temporary,
             format="GIF",
@@ -463,10 +431,6 @@ def render_animation(
             loop=0,
             optimize=False,
         )
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
     return target
 
 
