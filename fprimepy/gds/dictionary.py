@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import difflib
 import enum
-import functools
 import json
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -97,8 +96,22 @@ class CommandDef:
         return f"{self.name}(" + ", ".join(f"{a.name}: {a.type_name}" for a in self.args) + ")"
 
 
+class _Qualified:
+    """A dictionary entry named ``instance.NAME``."""
+
+    name: str
+
+    @property
+    def instance(self) -> str:
+        return self.name.rsplit(".", 1)[0]
+
+    @property
+    def short_name(self) -> str:
+        return self.name.rsplit(".", 1)[1]
+
+
 @dataclass(frozen=True)
-class EventDef:
+class EventDef(_Qualified):
     name: str
     id: int
     severity: Severity
@@ -107,31 +120,15 @@ class EventDef:
     description: str = ""
     throttle: int | None = None
 
-    @functools.cached_property
-    def instance(self) -> str:
-        return self.name.rsplit(".", 1)[0]
-
-    @functools.cached_property
-    def short_name(self) -> str:
-        return self.name.rsplit(".", 1)[1]
-
 
 @dataclass(frozen=True)
-class ChannelDef:
+class ChannelDef(_Qualified):
     name: str
     id: int
     type: Any
     update: str = "always"
     format: str | None = None
     description: str = ""
-
-    @functools.cached_property
-    def instance(self) -> str:
-        return self.name.rsplit(".", 1)[0]
-
-    @functools.cached_property
-    def short_name(self) -> str:
-        return self.name.rsplit(".", 1)[1]
 
 
 @dataclass(frozen=True)
