@@ -37,7 +37,12 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="fprimepy", description=__doc__.splitlines()[0] if __doc__ else None)
+    parser = _Parser(
+        prog="fprimepy",
+        description="Robot missions in structured English, synthesized into verified F Prime-style "
+        "component systems, generated and run.",
+        epilog="Exit codes: 0 success, 1 failure while running, 2 bad input, 3 no strategy.",
+    )
     sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB", parser_class=_Parser)
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         if info.name.startswith("_"):
