@@ -124,10 +124,9 @@ def _is_number(value: object) -> bool:
 
 def _parse_color(value: object, fail: Any) -> Color:
     if isinstance(value, str) and len(value) == 7 and value.startswith("#"):
-        try:
-            return (int(value[1:3], 16), int(value[3:5], 16), int(value[5:7], 16))
-        except ValueError:
-            pass
+        digits = value[1:].lower()
+        if all(c in "0123456789abcdef" for c in digits):
+            return (int(digits[0:2], 16), int(digits[2:4], 16), int(digits[4:6], 16))
     if (
         isinstance(value, list | tuple)
         and len(value) == 3

@@ -160,9 +160,11 @@ class Hop(Port):
 class Node(ActiveComponent):
     out = output(Hop, size=3)
 
+    received = 0
+
     @async_input(Hop)
     def inp(self, index: int, value: int) -> None:
-        pass
+        self.received += 1
 """
 
 
