@@ -10,7 +10,7 @@ syntax (``!``, ``&``, ``|``, ``->``, ``<->``, ``next(...)``).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import TypeAlias
 
@@ -29,6 +29,7 @@ __all__ = (
     "conj",
     "disj",
     "evaluate",
+    "render_infix",
     "variables",
 )
 
@@ -189,3 +190,37 @@ def evaluate(f: Formula, current: dict[str, bool], nxt: dict[str, bool] | None =
             return (not evaluate(lhs, current, nxt)) or evaluate(rhs, current, nxt)
         case Iff(lhs, rhs):
             return evaluate(lhs, current, nxt) == evaluate(rhs, current, nxt)
+
+
+Leaf = Callable[[Formula, Callable[[Formula], str]], str | None]
+
+
+def render_infix(f: Formula, leaf: Leaf, is_atom: Callable[[Formula], bool]) -> str:
+    """``f`` in an infix syntax (``!``, ``&``, ``|``, ``->``, ``<->``) whose leaves a tool chooses.
+
+    ``leaf(g, render)`` renders a constant, a variable or a ``next`` however the target tool spells
+    them (``render`` renders a subformula), or returns ``None`` to have ``g`` rendered here;
+    ``is_atom(g)`` says whether ``g`` needs no parentheses as an operand.
+    """
+
+    def go(g: Formula) -> str:
+        text = leaf(g, go)
+        if text is not None:
+            return text
+        match g:
+            case Not(arg):
+                return f"!{wrap(arg)}"
+            case And(args):
+                return " & ".join(wrap(a) for a in args) if args else "TRUE"
+            case Or(args):
+                return " | ".join(wrap(a) for a in args) if args else "FALSE"
+            case Implies(lhs, rhs):
+                return f"{wrap(lhs)} -> {wrap(rhs)}"
+            case Iff(lhs, rhs):
+                return f"{wrap(lhs)} <-> {wrap(rhs)}"
+        raise ValueError(f"no way to render {g!r}")
+
+    def wrap(g: Formula) -> str:
+        return go(g) if is_atom(g) else f"({go(g)})"
+
+    return go(f)

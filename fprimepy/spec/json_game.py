@@ -8,9 +8,10 @@ fprimepy adds ``origins`` (where each conjunct came from, part by part), ``regio
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
-from fprimepy.logic.formula import And, Const, Formula, Iff, Implies, Next, Not, Or, Var, conj
+from fprimepy.logic.formula import Const, Formula, Next, Not, Var, conj, render_infix
 from fprimepy.logic.game import PARTS, GR1Game, Origin
 from fprimepy.spec.formulas import push_next
 
@@ -20,7 +21,7 @@ __all__ = ("game_to_json", "infix")
 def infix(f: Formula) -> str:
     """``f`` in the corpus's infix syntax, next values as ``name'``."""
 
-    def go(g: Formula) -> str:
+    def leaf(g: Formula, render: Callable[[Formula], str]) -> str | None:
         match g:
             case Const(value):
                 return "TRUE" if value else "FALSE"
@@ -29,25 +30,13 @@ def infix(f: Formula) -> str:
             case Next(Var(name)):
                 return f"{name}'"
             case Next(arg):
-                return go(push_next(Next(arg)))
-            case Not(arg):
-                return f"!{wrap(arg)}"
-            case And(args):
-                return " & ".join(wrap(a) for a in args) if args else "TRUE"
-            case Or(args):
-                return " | ".join(wrap(a) for a in args) if args else "FALSE"
-            case Implies(lhs, rhs):
-                return f"{wrap(lhs)} -> {wrap(rhs)}"
-            case Iff(lhs, rhs):
-                return f"{wrap(lhs)} <-> {wrap(rhs)}"
-        raise AssertionError(g)
+                return render(push_next(Next(arg)))
+        return None
 
-    def wrap(g: Formula) -> str:
-        if isinstance(g, Const | Var | Not) or (isinstance(g, Next) and isinstance(g.arg, Var)):
-            return go(g)
-        return f"({go(g)})"
+    def is_atom(g: Formula) -> bool:
+        return isinstance(g, Const | Var | Not) or (isinstance(g, Next) and isinstance(g.arg, Var))
 
-    return go(f)
+    return render_infix(f, leaf, is_atom)
 
 
 def _origin(o: Origin) -> dict[str, Any]:

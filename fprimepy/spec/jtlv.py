@@ -10,9 +10,10 @@ Missing parts are filled with ``TRUE``, ``[](TRUE)``, ``[]<>(TRUE)``
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
-from fprimepy.logic.formula import And, Const, Formula, Iff, Implies, Next, Not, Or, Var
+from fprimepy.logic.formula import Const, Formula, Next, Not, Var, render_infix
 from fprimepy.logic.game import GR1Game, Part
 
 __all__ = ("game_to_ltl", "game_to_smv", "infix_jtlv", "write_jtlv")
@@ -21,30 +22,17 @@ __all__ = ("game_to_ltl", "game_to_smv", "infix_jtlv", "write_jtlv")
 def infix_jtlv(f: Formula, env_vars: frozenset[str]) -> str:
     """``f`` in JTLV syntax: ``e.``/``s.`` prefixes, ``next()``, ``TRUE``/``FALSE``, parentheses."""
 
-    def go(g: Formula) -> str:
+    def leaf(g: Formula, render: Callable[[Formula], str]) -> str | None:
         match g:
             case Const(value):
                 return "TRUE" if value else "FALSE"
             case Var(name):
                 return f"e.{name}" if name in env_vars else f"s.{name}"
             case Next(arg):
-                return f"next({go(arg)})"
-            case Not(arg):
-                return f"!{wrap(arg)}"
-            case And(args):
-                return " & ".join(wrap(a) for a in args) if args else "TRUE"
-            case Or(args):
-                return " | ".join(wrap(a) for a in args) if args else "FALSE"
-            case Implies(lhs, rhs):
-                return f"{wrap(lhs)} -> {wrap(rhs)}"
-            case Iff(lhs, rhs):
-                return f"{wrap(lhs)} <-> {wrap(rhs)}"
-        raise AssertionError(g)
+                return f"next({render(arg)})"
+        return None
 
-    def wrap(g: Formula) -> str:
-        return go(g) if isinstance(g, Const | Var | Next | Not) else f"({go(g)})"
-
-    return go(f)
+    return render_infix(f, leaf, lambda g: isinstance(g, Const | Var | Next | Not))
 
 
 def game_to_smv(game: GR1Game) -> str:

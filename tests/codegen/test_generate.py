@@ -30,6 +30,18 @@ def run_with(folder: Path) -> Deployment:
     return Deployment(load_topology(folder / "topology.yaml"), clock=VirtualClock(autojump=True))
 
 
+async def sense(folder: Path, at: float, sensor: str, then: float) -> list[EventRecord]:
+    """Run the deployment, set ``sensor`` at ``at`` seconds, run ``then`` more; its events."""
+    dep = run_with(folder)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        await dep.clock.sleep(at)
+        assert await dep.command("envManager.SET_ENV", [sensor, True]) is CmdResponse.OK
+        await dep.clock.sleep(then)
+    return seen
+
+
 def states(seen: list[EventRecord]) -> list[str]:
     return [e.text for e in seen if e.name == "SHOW_TRANSITION"]
 
@@ -58,13 +70,7 @@ def test_generated_deployment_has_the_thesis_instances_and_connections(
 async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(
     rescap_deployment: Path,
 ) -> None:
-    dep = run_with(rescap_deployment)
-    seen: list[EventRecord] = []
-    dep.on_event(seen.append)
-    async with dep.running():
-        await dep.clock.sleep(30.0)
-        assert await dep.command("envManager.SET_ENV", ["enemy", True]) is CmdResponse.OK
-        await dep.clock.sleep(20.0)
+    seen = await sense(rescap_deployment, 30.0, "enemy", 20.0)
     names = [e.name for e in seen]
     assert names.index("INIT_SUCC") < names.index("START_RECV") < names.index("STARTFINISHED")
     before = [t for t in states(seen) if "enemy[0]" in t]
@@ -79,13 +85,7 @@ async def test_rescap_patrols_and_reacts_to_enemy_with_attack_then_attack_mode(
 async def test_rescap_takes_a_photo_and_stays_while_a_casualty_is_sensed(
     rescap_deployment: Path,
 ) -> None:
-    dep = run_with(rescap_deployment)
-    seen: list[EventRecord] = []
-    dep.on_event(seen.append)
-    async with dep.running():
-        await dep.clock.sleep(25.0)
-        await dep.command("envManager.SET_ENV", ["ground_casualty", True])
-        await dep.clock.sleep(20.0)
+    seen = await sense(rescap_deployment, 25.0, "ground_casualty", 20.0)
     after = [t for t in states(seen) if "ground_casualty[1]" in t]
     assert any("take_photo[1]" in t for t in after)
     regions = {t.split("@Region: ")[1] for t in after}
