@@ -252,7 +252,13 @@ def generate(
     entry = MissionEntry(
         name, m.title, str(spec), sorted(files), sorted(user), list(project.sensors)
     )
-    new = Manifest([*keep, entry], [], [] if mode == "overwrite" else manifest.links, autostart)
+    new = Manifest(
+        [*keep, entry],
+        [],
+        [] if mode == "overwrite" else manifest.links,
+        autostart,
+        [u for u in manifest.kept_user_code if u not in entry.user],
+    )
     result = GenerationResult(folder, name, reused_strategy=reused, states=len(aut))
     # --- nothing has been written so far; now write everything
     for old in old_missions:
@@ -345,7 +351,10 @@ def clean(folder: Path) -> GenerationResult:
     for mission in manifest.missions:
         result.removed += _remove(folder, mission.generated)
         result.kept += [u for u in mission.user if (folder / u).exists()]
-    result.removed += _remove(folder, [*manifest.shared, MANIFEST])
+    result.kept += [u for u in manifest.kept_user_code if (folder / u).exists()]
+    result.removed += _remove(folder, manifest.shared)
+    # the manifest stays, listing only the user code, so that `generate` can take the folder again
+    _write(folder / MANIFEST, Manifest(kept_user_code=sorted(set(result.kept))).to_yaml())
     return result
 
 

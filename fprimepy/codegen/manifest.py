@@ -35,6 +35,8 @@ class Manifest:
     shared: list[str] = field(default_factory=list)
     links: list[dict[str, Any]] = field(default_factory=list)
     autostart: float | None = None
+    #: user code that ``clean`` kept and no mission lists any more (a later ``generate`` adopts it)
+    kept_user_code: list[str] = field(default_factory=list)
 
     def mission(self, name: str) -> MissionEntry | None:
         return next((m for m in self.missions if m.name == name), None)
@@ -57,6 +59,7 @@ class Manifest:
                 list(data.get("shared", [])),
                 list(data.get("links", [])),
                 data.get("autostart"),
+                list(data.get("kept_user_code", [])),
             )
         except (yaml.YAMLError, TypeError, AttributeError) as exc:
             raise InputError(f"damaged deployment manifest: {exc}", Location(str(path))) from None
@@ -69,5 +72,7 @@ class Manifest:
             "links": self.links,
             "autostart": self.autostart,
         }
+        if self.kept_user_code:
+            data["kept_user_code"] = self.kept_user_code
         header = "# Written by `fprimepy generate`; lists what it generated. Do not edit.\n"
         return header + yaml.safe_dump(data, sort_keys=False)

@@ -74,9 +74,11 @@ class Component:
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
         cls.__fprimepy_model__ = build_model(cls, cls.kind)
+        # every class gets emitters of its own numbering, inherited events included
         for name, spec in cls.__fprimepy_model__.events.items():
-            if name != FAULT_EVENT and callable(vars(cls).get(name)):
-                setattr(cls, name, _emitter(spec))
+            if name != FAULT_EVENT:
+                stub = getattr(cls, name)
+                setattr(cls, name, _emitter(spec, getattr(stub, "__fprimepy_declared__", stub)))
 
     def __init__(
         self, name: str, *, base_id: int = 0, queue_size: int = 16, priority: int = 0
@@ -504,7 +506,7 @@ class Component:
             out(TlmRecord(channel.id, self.name, channel.spec.name, self.time(), value))
 
 
-def _emitter(spec: EventSpec) -> Callable[..., None]:
+def _emitter(spec: EventSpec, stub: Callable[..., Any]) -> Callable[..., None]:
     names = [n for n, _ in spec.arguments]
 
     def emit(self: Component, *args: Any, **kwargs: Any) -> None:
@@ -518,6 +520,7 @@ def _emitter(spec: EventSpec) -> Callable[..., None]:
 
     emit.__name__ = spec.name
     emit.__doc__ = spec.description
+    emit.__fprimepy_declared__ = stub  # type: ignore[attr-defined]  # what subclasses inherit
     return emit
 
 

@@ -91,13 +91,83 @@ class _Numbering:
         return number
 
 
-def _declarations(cls: type) -> list[tuple[str, Any]]:
+def _kind_of(value: Any) -> str | None:
+    """Which kind of declaration ``value`` is (``None``: an ordinary attribute)."""
+    if isinstance(getattr(value, "__fprimepy_input__", None), InputSpec):
+        return "input port"
+    if isinstance(value, OutputSpec):
+        return "output port"
+    if isinstance(value, TelemetrySpec):
+        return "channel"
+    if isinstance(value, ParamSpec):
+        return "parameter"
+    if callable(value) and hasattr(value, "__fprimepy_command__"):
+        return "command"
+    if callable(value) and hasattr(value, "__fprimepy_event__"):
+        return "event"
+    return None
+
+
+def _explicit_id(value: Any) -> int | None:
+    """The id or opcode a declaration gives itself (``None``: numbered in order)."""
+    if isinstance(value, TelemetrySpec | ParamSpec):
+        return value.id
+    if isinstance(value, _Override):
+        return _explicit_id(value.declaration)
+    info = getattr(value, "__fprimepy_command__", None) or getattr(value, "__fprimepy_event__", {})
+    explicit: int | None = info.get("opcode", info.get("id"))
+    return explicit
+
+
+@dataclass(frozen=True)
+class _Override:
+    """A plain method that overrides the handler of an inherited command."""
+
+    declaration: Callable[..., Any]
+    handler: Callable[..., Any]
+
+
+def _declarations(cls: type) -> list[tuple[str, Any, int | None]]:
+    """Every declaration of ``cls`` and its bases: ``(attribute, declaration, explicit id)``.
+
+    Bases come first, in declaration order; an override keeps the place (so the id) of what it
+    overrides and inherits its explicit id unless it gives one. A plain method may override the
+    handler of an inherited input port or command; anything else that hides a declaration is an
+    error naming both classes.
+    """
     seen: dict[str, Any] = {}
+    owner: dict[str, str] = {}
+    explicit: dict[str, int | None] = {}
     for klass in reversed(cls.__mro__):
-        for name, value in vars(klass).items():
-            seen.pop(name, None)
-            seen[name] = value
-    return list(seen.items())
+        for attr, raw in vars(klass).items():
+            value = getattr(raw, "__fprimepy_declared__", raw)  # an emitter stands for its stub
+            old = seen.get(attr)
+            old_kind, new_kind = _kind_of(old), _kind_of(value)
+            if isinstance(old, _Override):
+                old_kind = "command"
+            if old_kind is not None and new_kind != old_kind:
+                value = _plain_override(cls, attr, old, old_kind, owner[attr], value, new_kind)
+            if new_kind is not None or isinstance(value, _Override):
+                own = _explicit_id(value) if new_kind is not None else None
+                explicit[attr] = own if own is not None else explicit.get(attr)
+                owner.setdefault(attr, klass.__name__)
+            seen[attr] = value
+    return [(attr, value, explicit.get(attr)) for attr, value in seen.items()]
+
+
+def _plain_override(
+    cls: type, attr: str, old: Any, old_kind: str, base: str, value: Any, new_kind: str | None
+) -> Any:
+    if new_kind is None and callable(value) and old_kind == "input port":
+        return old  # the port stays; its handler is looked up by name on the instance
+    if new_kind is None and callable(value) and old_kind == "command":
+        declaration = old.declaration if isinstance(old, _Override) else old
+        return _Override(declaration, value)
+    what = f"a {new_kind}" if new_kind is not None else "a plain attribute"
+    raise DefinitionError(
+        f"{cls.__name__}: {attr} is {what} but overrides the {old_kind} {attr} of {base}; "
+        f"redeclare it as a {old_kind}"
+    )
 
 
 def build_model(cls: type, kind: Kind) -> ComponentModel:
@@ -108,26 +178,20 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
     channel_ids = _Numbering(name, "channel id")
     param_ids = _Numbering(name, "parameter id")
 
-    for attr, value in _declarations(cls):
+    for attr, value, explicit in _declarations(cls):
         inp = getattr(value, "__fprimepy_input__", None)
         if isinstance(inp, InputSpec) and inp.name == attr:
             model.inputs[attr] = inp
         elif isinstance(value, OutputSpec):
             model.outputs[attr] = value
         elif isinstance(value, TelemetrySpec):
-            model.channels[attr] = replace(value, id=channel_ids.take(value.id, f"channel {attr}"))
+            model.channels[attr] = replace(value, id=channel_ids.take(explicit, f"channel {attr}"))
         elif isinstance(value, ParamSpec):
-            _add_param(model, value, opcodes, param_ids)
-        elif callable(value) and hasattr(value, "__fprimepy_command__"):
-            info = dict(value.__fprimepy_command__)
-            mnemonic = info.pop("mnemonic")
-            opcode = opcodes.take(info.pop("opcode"), f"command {mnemonic}")
-            args = handler_arguments(value)
-            for arg, annotation in args:
-                _check_type(name, f"argument {arg} of command {mnemonic}", annotation)
-            model.commands[mnemonic] = CommandSpec(
-                mnemonic, value, opcode=opcode, arguments=args, **info
-            )
+            _add_param(model, replace(value, id=explicit), opcodes, param_ids)
+        elif isinstance(value, _Override) or (
+            callable(value) and hasattr(value, "__fprimepy_command__")
+        ):
+            _add_command(name, model, value, explicit, opcodes)
         elif callable(value) and hasattr(value, "__fprimepy_event__"):
             info = dict(value.__fprimepy_event__)
             args = handler_arguments(value)
@@ -138,7 +202,7 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
                     f"{name}: event {attr} has {len(args)} argument(s) but its format "
                     f"{info['format']!r} has {format_fields(info['format'])} field(s)"
                 )
-            info["id"] = event_ids.take(info["id"], f"event {attr}")
+            info["id"] = event_ids.take(explicit, f"event {attr}")
             model.events[attr] = EventSpec(attr, arguments=args, **info)
 
     fault_id = event_ids.take(max(event_ids.used, default=-1) + 1, f"event {FAULT_EVENT}")
@@ -163,6 +227,33 @@ def build_model(cls: type, kind: Kind) -> ComponentModel:
     _add_special_ports(model)
     _check_kind_rules(cls, model)
     return model
+
+
+def _add_command(
+    cls: str,
+    model: ComponentModel,
+    value: Callable[..., Any] | _Override,
+    explicit: int | None,
+    opcodes: _Numbering,
+) -> None:
+    declaration, handler = (
+        (value.declaration, value.handler) if isinstance(value, _Override) else (value, value)
+    )
+    info = dict(declaration.__fprimepy_command__)  # type: ignore[attr-defined]
+    mnemonic = info.pop("mnemonic")
+    info.pop("opcode")
+    opcode = opcodes.take(explicit, f"command {mnemonic}")
+    args = handler_arguments(declaration)
+    names = [a for a, _ in args]
+    if handler is not declaration and list(inspect.signature(handler).parameters)[1:] != names:
+        given = list(inspect.signature(handler).parameters)[1:]
+        raise DefinitionError(
+            f"{cls}: {handler.__name__} overrides command {mnemonic} with other arguments "
+            f"({', '.join(given) or 'none'} instead of {', '.join(names) or 'none'})"
+        )
+    for arg, annotation in args:
+        _check_type(cls, f"argument {arg} of command {mnemonic}", annotation)
+    model.commands[mnemonic] = CommandSpec(mnemonic, handler, opcode=opcode, arguments=args, **info)
 
 
 def _add_param(

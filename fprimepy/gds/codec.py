@@ -105,7 +105,11 @@ def convert_argument(arg: Arg, text: str) -> Any:
     py = base_type(arg.type)
     value: Any
     if isinstance(py, type) and issubclass(py, enum.IntEnum):
-        member = py.__members__.get(text) or py.__members__.get(text.upper())
+        # look members up by `is None`: the member of value 0 is falsy
+        member = py.__members__.get(text)
+        if member is None:
+            folded = {name.casefold(): m for name, m in py.__members__.items()}
+            member = folded.get(text.casefold())
         if member is None:
             try:
                 member = py(int(text, 0))

@@ -11,6 +11,7 @@ from fprimepy import CmdResponse, EventRecord, VirtualClock
 from fprimepy.cli import main
 from fprimepy.codegen import MANIFEST, generate
 from fprimepy.codegen.generate import clean
+from fprimepy.codegen.manifest import Manifest
 from fprimepy.errors import InputError
 from fprimepy.topology import Deployment, load_topology
 
@@ -121,14 +122,45 @@ def test_clean_removes_generated_files_and_keeps_user_code(tmp_path: Path) -> No
     generate(RESCAP, folder)
     (folder / "notes.txt").write_text("mine")
     result = clean(folder)
-    assert "topology.yaml" in result.removed and MANIFEST in result.removed
+    assert "topology.yaml" in result.removed and MANIFEST not in result.removed
     left = sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
     assert left == [
+        MANIFEST,
         "notes.txt",
         "rescap/actions/attack.py",
         "rescap/actions/attack_over.py",
         "rescap/actions/take_photo.py",
     ]
+    manifest = Manifest.read(folder)
+    assert manifest is not None and manifest.missions == []
+    assert manifest.kept_user_code == [
+        "rescap/actions/attack.py",
+        "rescap/actions/attack_over.py",
+        "rescap/actions/take_photo.py",
+    ]
+
+
+def test_generate_after_clean_takes_the_folder_again_and_keeps_user_code(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    generate(RESCAP, folder)
+    user_file = folder / "rescap" / "actions" / "attack.py"
+    user_file.write_text(user_file.read_text() + "# my change\n")
+    clean(folder)
+    result = generate(RESCAP, folder)
+    assert "rescap/actions/attack.py" in result.kept
+    assert user_file.read_text().endswith("# my change\n")
+    load_topology(folder / "topology.yaml")
+    manifest = Manifest.read(folder)
+    assert manifest is not None and manifest.kept_user_code == []
+    assert [m.name for m in manifest.missions] == ["rescap"]
+
+
+def test_clean_twice_is_harmless(tmp_path: Path) -> None:
+    folder = tmp_path / "dep"
+    generate(RESCAP, folder)
+    clean(folder)
+    again = clean(folder)
+    assert again.removed == [] and len(again.kept) == 3
 
 
 def test_generate_refuses_a_folder_that_is_not_a_deployment(tmp_path: Path) -> None:
