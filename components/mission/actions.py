@@ -14,13 +14,17 @@ bleAction`
 =====================  ===========  ==================  ============  =======================
 
 The stand-in body (no override) waits ``duration`` seconds of the runtime's clock, as the thesis's
-demonstration actions do (§4.3.2).
+demonstration actions do (§4.3.2). The templates ``fprimepy generate`` writes for a mission's actions
+do the same and then call :meth:`Action.template_done`, so the log says that the action only waited
+(``[ResCar] any_region: template action (edit rescar/actions/any_region.py) completed after 1 s``).
 """
 
 from __future__ import annotations
 
 import asyncio
+import inspect
 from collections.abc import Awaitable
+from pathlib import Path
 from typing import Any, ClassVar
 
 from components.mission.ports import (
@@ -32,7 +36,7 @@ from components.mission.ports import (
     Move,
     Signal,
 )
-from fprimepy import PassiveComponent, Severity, String, event, guarded_input
+from fprimepy import F32, PassiveComponent, Severity, String, event, guarded_input
 
 __all__ = (
     "Action",
@@ -50,6 +54,7 @@ class _Body:
     def __init__(self) -> None:
         self.task: asyncio.Task[None] | None = None
         self.launched = False
+        self.began = 0.0
         self.started = False
         self.finished = False
         self.stopped = False
@@ -88,6 +93,21 @@ class Action(PassiveComponent):
 
     def on_stop(self) -> None:
         """Hook: an interruptible action was stopped (clean up here)."""
+
+    def template_done(self, file: str | None = None) -> None:
+        """Say in the log that this action is still a generated template that only waited:
+        ``[ResCar] any_region: template action (edit FILE) completed after 1 s``.
+
+        ``file`` is the template's source (``__file__``; default: the module of the class), shown
+        relative to the current folder when it is inside it.
+        """
+        path = Path(file or inspect.getfile(type(self))).resolve()
+        try:
+            shown = str(path.relative_to(Path.cwd()))
+        except ValueError:
+            shown = str(path)
+        elapsed = round(max(0.0, self.clock.now() - self._body.began), 1)
+        self.TEMPLATE_ACTION(self.mission, self.action, shown[-200:], elapsed)
 
     # -------------------------------------------------------------- framework
     def mark_started(self) -> None:
@@ -133,6 +153,7 @@ class Action(PassiveComponent):
         if self.running:
             return True
         self._body = body = _Body()
+        body.began = self.clock.now()
         if not self.asynchronous:
             result = self.perform()
             if result is not None:
@@ -160,6 +181,11 @@ class Action(PassiveComponent):
 
     @event(Severity.ACTIVITY_LO, "[{}] Action: {} has finished.", id=0)
     def ACTIONFINISHED(self, mission: String[40], action: String[40]) -> None: ...
+
+    @event(Severity.WARNING_LO, "[{}] {}: template action (edit {}) completed after {g} s", id=2)
+    def TEMPLATE_ACTION(
+        self, mission: String[40], action: String[40], file: String[200], seconds: F32
+    ) -> None: ...
 
 
 class SyncAction(Action):

@@ -10,7 +10,8 @@ declares), with a :class:`Behaviour` saying what the action does to the robot:
 ``climb``     an aircraft climbs back to its cruise altitude (attack_over)
 ``photo``     renders the scene around the robot to a PNG (take_photo)
 ``fetch``     drives to the region another robot sent, works there ``work_time``
-              seconds, and comes back to where it started (any_region, §5.3)
+              seconds, and comes back to where it started (any_region, §5.3); the
+              arrival and the return are events (``ACTION_PROGRESS``)
 ``alarm``     sounds until stopped (alarm, example 4-2)
 ============  ======================================================================
 
@@ -25,6 +26,7 @@ from typing import Any, ClassVar
 
 from components.mission import Action, InterruptibleAction, SyncAction, UninterruptibleAction
 from components.mission.ports import ACT_STOP
+from fprimepy import Severity, String, event
 from fprimepy.sim import Quadrotor, Vehicle, World
 
 __all__ = (
@@ -124,10 +126,17 @@ class Fetch(Behaviour):
                 v.go_to_piece(action.target_region)
                 await v.arrival()
                 action.mark("work", f"{action.action}: at {action.target_region}")
-                await action.clock.sleep(float(self.options.get("work_time", 2.0)))
+                work = float(self.options.get("work_time", 2.0))
+                action.ACTION_PROGRESS(
+                    action.mission,
+                    action.action,
+                    f"arrived at {action.target_region}, working there {work:g} s",
+                )
+                await action.clock.sleep(work)
             if self._home is not None:
                 v.go_to_piece(self._home)
                 await v.arrival()
+                action.ACTION_PROGRESS(action.mission, action.action, f"back at {self._home}")
         finally:
             v.release()
 
@@ -180,13 +189,13 @@ class _Simulated(Action):
         name: str,
         *,
         world: World,
-        vehicle: str,
+        vehicle: str | None = None,
         behaviour: Behaviour | str | Mapping[str, Any] = "mark",
         **kwargs: Any,
     ) -> None:
         super().__init__(name, **kwargs)
         self.world = world
-        self.vehicle: Vehicle = world.vehicle(vehicle)
+        self.vehicle: Vehicle = world.vehicle(vehicle or self.mission)
         self.behaviour = (
             behaviour if isinstance(behaviour, Behaviour) else make_behaviour(behaviour)
         )
@@ -226,6 +235,10 @@ class _Simulated(Action):
     def on_stop(self) -> None:
         self.mark("stopped", f"{self.action} stopped")
         self.behaviour.stopped(self)
+
+    @event(Severity.ACTIVITY_HI, "[{}] {}: {}.", id=3)
+    def ACTION_PROGRESS(self, mission: String[40], action: String[40], what: String[120]) -> None:
+        """A step of a behaviour ("[ResCar] any_region: arrived at p11, working there 3 s.")."""
 
 
 class SimSyncAction(_Simulated, SyncAction):

@@ -1,4 +1,7 @@
-"""Simulated Start (take-off) and Move (fly or drive to a piece) for the built-in simulator."""
+"""Simulated Start (take-off) and Move (fly or drive to a piece) for the built-in simulator.
+
+Both drive the world's vehicle ``vehicle`` (default: the robot's ``mission`` name, e.g. ``ResCar``).
+"""
 
 from __future__ import annotations
 
@@ -15,11 +18,17 @@ class SimStart(StartAction):
     """Take-off: a quadrotor climbs to its cruise altitude; a ground vehicle waits ``duration``."""
 
     def __init__(
-        self, name: str, *, world: World, vehicle: str, duration: float = 1.0, **kwargs: Any
+        self,
+        name: str,
+        *,
+        world: World,
+        vehicle: str | None = None,
+        duration: float = 1.0,
+        **kwargs: Any,
     ) -> None:
         super().__init__(name, duration=duration, **kwargs)
         self.world = world
-        self.vehicle = world.vehicle(vehicle)
+        self.vehicle = world.vehicle(vehicle or self.mission)
 
     async def perform(self) -> None:
         if isinstance(self.vehicle, Quadrotor):
@@ -38,12 +47,19 @@ class SimMove(MoveAction):
     """
 
     def __init__(
-        self, name: str, *, world: World, vehicle: str, stay_time: float = 2.0, **kwargs: Any
+        self,
+        name: str,
+        *,
+        world: World,
+        vehicle: str | None = None,
+        stay_time: float = 2.0,
+        **kwargs: Any,
     ) -> None:
-        kwargs.setdefault("region", world.vehicle(vehicle).piece)
+        title = vehicle or str(kwargs.get("mission") or name)
+        kwargs.setdefault("region", world.vehicle(title).piece)
         super().__init__(name, stay_time=stay_time, **kwargs)
         self.world = world
-        self.vehicle = world.vehicle(vehicle)
+        self.vehicle = world.vehicle(title)
         self.route: list[tuple[float, float]] = []
 
     async def travel(self, region: str) -> None:

@@ -3,7 +3,7 @@
 Every ``period`` seconds it advances the vehicle (:meth:`fprimepy.sim.Vehicle.step`), so under the
 virtual clock a simulation runs as fast as the machine allows, in the order of events. Once a
 second (``telemetry_period``) it publishes where the robot is, the piece and regions under it and
-the actions it performs.
+the actions it performs. Its vehicle is ``vehicle``, by default the robot's ``mission`` name.
 """
 
 from __future__ import annotations
@@ -31,14 +31,16 @@ class SimRobot(PassiveComponent):
         name: str,
         *,
         world: World,
-        vehicle: str,
+        vehicle: str | None = None,
+        mission: str = "",
         period: float | None = None,
         telemetry_period: float = 1.0,
         **kwargs: Any,
     ) -> None:
         super().__init__(name, **kwargs)
         self.world = world
-        self.vehicle = world.vehicle(vehicle)
+        self.mission = mission or vehicle or name
+        self.vehicle = world.vehicle(vehicle or self.mission)
         self.period = world.dt if period is None else period
         self.every = max(1, round(telemetry_period / self.period))
         self.ticks = 0

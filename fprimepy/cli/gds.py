@@ -1,9 +1,10 @@
 """``fprimepy gds``: the interactive ground console.
 
-``fprimepy gds TOPOLOGY`` runs the deployment in this process; ``fprimepy gds --connect HOST:PORT
---dictionary FILE`` attaches to a deployment started with ``fprimepy run TOPOLOGY --serve
-HOST:PORT`` (F Prime framing over TCP). Every run logs its events, telemetry and commands to
-``--log-dir`` (default ``gds-logs/<date-time>``), for ``fprimepy log show``.
+``fprimepy gds TOPOLOGY`` runs the deployment in this process; ``fprimepy gds --connect HOST:PORT``
+attaches to a deployment started with ``fprimepy run TOPOLOGY --serve HOST:PORT`` (F Prime framing
+over TCP), with the dictionary the server sends (``--dictionary FILE`` overrides it). Every run
+logs its events, telemetry and commands to ``--log-dir`` (default ``gds-logs/<date-time>``), for
+``fprimepy log show``.
 """
 
 from __future__ import annotations
@@ -14,10 +15,21 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("gds", help="interactive ground console")
+    p = sub.add_parser(
+        "gds",
+        help="interactive ground console",
+        description="The interactive ground console: run TOPOLOGY here, or --connect to a "
+        "'fprimepy run --serve'. The dictionary comes from the server; --dictionary FILE "
+        "overrides it.",
+    )
     p.add_argument("topology", nargs="?", default=None, help="run this topology here")
     p.add_argument("--connect", default=None, metavar="HOST:PORT", help="attach to 'run --serve'")
-    p.add_argument("--dictionary", default=None, metavar="FILE", help="with --connect")
+    p.add_argument(
+        "--dictionary",
+        default=None,
+        metavar="FILE",
+        help="with --connect: JSON dictionary or topology YAML (default: the server's)",
+    )
     p.add_argument("--log-dir", default=None, metavar="DIR", help="run log folder")
     p.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
     p.set_defaults(func=_gds)

@@ -1,8 +1,15 @@
-"""``fprimepy generate SPEC --deployment DIR [--mode overwrite|append|clean]``."""
+"""``fprimepy generate SPEC --deployment DIR [--mode overwrite|append|clean] [--nodes [--real-world]
+[--scenario FILE]]``.
+
+With ``--nodes`` the robots of ``DIR/distributed.yaml`` are the built-in simulator's, as in
+``fprimepy demo``, and the scenario the nodes play is copied to ``DIR/scenario.yaml``; with
+``--real-world`` they are the generated components (your code) and no scenario is played.
+"""
 
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 from pathlib import Path
 
 __all__ = ("register",)
@@ -33,7 +40,22 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--nodes",
         action="store_true",
-        help="also write distributed.yaml: each robot on its own node (process), services on 'ground'",
+        help="also write distributed.yaml: each robot on its own node (process), services on "
+        "'ground'; the robots are simulated (built-in simulator, as fprimepy demo) unless "
+        "--real-world",
+    )
+    p.add_argument(
+        "--real-world",
+        action="store_true",
+        help="with --nodes: the robots run the generated Start, Move and action components (your "
+        "code, attached to real robots) instead of the built-in simulator's",
+    )
+    p.add_argument(
+        "--scenario",
+        default=None,
+        metavar="FILE",
+        help="with --nodes: the simulated world and environment timeline the nodes play, copied "
+        "to DIR/scenario.yaml (default: scenario.yaml beside SPEC)",
     )
     p.set_defaults(func=_generate)
 
@@ -43,7 +65,6 @@ def _generate(args: argparse.Namespace) -> int:
 
     from fprimepy.cli import EXIT_UNREALIZABLE
     from fprimepy.codegen import UnrealizableSpec, clean, generate, generate_team, is_team_file
-    from fprimepy.codegen.generate import record_generated
     from fprimepy.errors import InputError
 
     console = Console(highlight=False)
@@ -56,6 +77,18 @@ def _generate(args: argparse.Namespace) -> int:
         return 0
     if args.spec is None:
         raise InputError("generate: a specification is needed (except with --mode clean)")
+    for given, option in ((args.real_world, "--real-world"), (args.scenario, "--scenario")):
+        if given and not args.nodes:
+            raise InputError(f"generate: {option} goes with --nodes")
+    scenario = _scenario_source(args)
+    if scenario is not None:
+        from fprimepy.sim.scenario import load_scenario
+
+        load_scenario(scenario)  # a bad file is refused before anything is written
+    from fprimepy.codegen.manifest import Manifest
+
+    before = Manifest.read(folder) if folder.is_dir() else None
+    copied_before = before is not None and "scenario.yaml" in before.shared
     try:
         if is_team_file(Path(args.spec)):
             results = generate_team(
@@ -89,13 +122,76 @@ def _generate(args: argparse.Namespace) -> int:
             console.print(f"kept user code: {', '.join(result.kept)}")
     console.print(f"run it: fprimepy run {folder / 'topology.yaml'}")
     if args.nodes:
-        from fprimepy.transport import assign_nodes
-
-        split = folder / "distributed.yaml"
-        nodes = assign_nodes(folder / "topology.yaml", split)
-        record_generated(folder, [split.name, split.with_suffix(".nodes.yaml").name])
-        names = sorted(set(nodes.values()))
-        console.print(
-            f"nodes {', '.join(names)}: fprimepy run {split} --node NAME (one process each)"
+        _write_nodes(
+            folder,
+            scenario,
+            simulated=not args.real_world,
+            stale=copied_before,
+            log=console.print,
         )
     return 0
+
+
+def _scenario_source(args: argparse.Namespace) -> Path | None:
+    """The scenario ``--nodes`` copies: ``--scenario``, else (simulated robots) the one beside
+    the specification, if there is one.
+
+    Raises:
+        InputError: a ``--scenario`` that is not a file.
+    """
+    if args.scenario is not None:
+        path = Path(args.scenario)
+        if not path.is_file():
+            from fprimepy.errors import InputError, Location
+
+            raise InputError(f"--scenario: no scenario file {path}", Location(str(path)))
+        return path
+    if not args.nodes or args.real_world or args.spec is None:
+        return None
+    beside = Path(args.spec).parent / "scenario.yaml"
+    return beside if beside.is_file() else None
+
+
+def _write_nodes(
+    folder: Path,
+    scenario: Path | None,
+    *,
+    simulated: bool,
+    stale: bool,
+    log: Callable[[str], None],
+) -> None:
+    """``distributed.yaml`` (and its nodes file), with the simulator's robots unless not
+    ``simulated``, and the scenario the nodes play as ``scenario.yaml`` (``stale``: the one there
+    is an earlier copy, removed when there is none now)."""
+    from fprimepy.codegen.generate import record_generated
+    from fprimepy.files import write_atomic
+    from fprimepy.sim.live import SCENARIO
+    from fprimepy.sim.runner import check_scenario, mission_robots, use_simulator
+    from fprimepy.sim.scenario import load_scenario
+    from fprimepy.transport import assign_nodes
+
+    robots = mission_robots(folder)
+    copy = folder / SCENARIO
+    if scenario is not None:
+        check_scenario(load_scenario(scenario), robots)
+    split = folder / "distributed.yaml"
+    nodes = assign_nodes(
+        folder / "topology.yaml",
+        split,
+        transform=(lambda instances: use_simulator(instances, robots)) if simulated else None,
+    )
+    files = [split.name, split.with_suffix(".nodes.yaml").name]
+    if scenario is not None:
+        if scenario.resolve() != copy.resolve():
+            write_atomic(copy, scenario.read_text(encoding="utf-8"))
+        files.append(copy.name)
+    elif stale:
+        copy.unlink(missing_ok=True)  # an earlier copy would play on this deployment
+    record_generated(folder, files)
+    names = sorted(set(nodes.values()))
+    world = "the built-in simulator" if simulated else "your Start, Move and action components"
+    log(
+        f"nodes {', '.join(names)} (robots: {world}): fprimepy run {split} --node NAME (one process each)"
+    )
+    if scenario is not None:
+        log(f"scenario {scenario} -> {copy}: the ground node plays it")

@@ -26,6 +26,15 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     show.set_defaults(func=_show)
 
 
+def _when(value: object) -> str:
+    """A logged time (the time tag's seconds) as the console shows it; a bad one as it is."""
+    from fprimepy.console import time_text
+
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return time_text(float(value))
+    return str(value)
+
+
 def _show(args: argparse.Namespace) -> int:
     import difflib
     from pathlib import Path
@@ -63,7 +72,8 @@ def _show(args: argparse.Namespace) -> int:
         for _, c in read_jsonl(folder / "commands.jsonl"):
             shown = " ".join(str(a) for a in c.get("args", []))
             console.print(
-                f"{c.get('time', 0):.6f} command {c.get('command')} {shown} -> {c.get('response')}"
+                f"{_when(c.get('time', 0))} command {c.get('command')} {shown} "
+                f"-> {c.get('response')}"
             )
     if args.telemetry:
         latest: dict[str, dict[str, object]] = {}
@@ -71,7 +81,7 @@ def _show(args: argparse.Namespace) -> int:
             latest[str(t.get("channel"))] = t
         table = Table("channel", "value", "time")
         for name in sorted(latest):
-            table.add_row(name, str(latest[name].get("value")), f"{latest[name].get('time', 0)}")
+            table.add_row(name, str(latest[name].get("value")), _when(latest[name].get("time", 0)))
         console.print(table)
     console.print(f"[dim]{len(events)} event(s) shown (filter: {keep.describe()})[/dim]")
     return 0

@@ -1,4 +1,9 @@
-"""``fprimepy run TOPOLOGY``: run a deployment, printing its events, until Ctrl-C, SIGTERM or --duration."""
+"""``fprimepy run TOPOLOGY``: run a deployment, printing its events, until Ctrl-C, SIGTERM or --duration.
+
+A deployment whose robots are the built-in simulator's (``fprimepy generate --nodes``) gets its
+simulated world here, and the node that runs ``envManager`` plays the scenario's timeline (see
+:mod:`fprimepy.sim.live`).
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,7 @@ import argparse
 import asyncio
 import inspect
 import signal
+import time
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +33,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument(
         "--virtual-time",
         action="store_true",
-        help="run on a virtual clock, as fast as possible (simulations)",
+        help="run on a virtual clock, as fast as possible (simulations); its time tags start at "
+        "the wall-clock time of the start",
     )
     p.add_argument("--quiet", action="store_true", help="do not print events")
     from fprimepy.gds.runoptions import add_ground_options
@@ -36,6 +43,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     from fprimepy.transport.runoptions import add_transport_options
 
     add_transport_options(p)
+    from fprimepy.sim.runoptions import add_simulation_options
+
+    add_simulation_options(p)
     p.set_defaults(func=_run)
 
 
@@ -63,16 +73,33 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError(f"--duration must not be negative, not {args.duration}")
     topology = load_topology(args.topology)
     console = Console(highlight=False, soft_wrap=True)
+    from fprimepy.sim.runoptions import (
+        autostart_overrides,
+        run_with_simulation,
+        simulation_of,
+        start_hint,
+    )
     from fprimepy.transport.runoptions import node_options, run_with_transport
 
     async def main() -> None:
-        clock = VirtualClock(autojump=True) if args.virtual_time else None
-        deployment = Deployment(
-            topology,
-            clock=clock,
-            overrides=log_dir_overrides(topology, args.log_dir),
-            **node_options(topology, args, console),
-        )
+        # virtual second 0 is the wall-clock time now, so fprime-gds shows readable time tags
+        virtual = args.virtual_time or topology.spec.clock == "virtual"
+        clock = VirtualClock(autojump=True, epoch=time.time()) if virtual else None
+        on_node = node_options(topology, args, console)
+        # the built-in simulator's world for the simulated components this process runs
+        live = simulation_of(topology, args, on_node.get("instances"))
+        overrides = log_dir_overrides(topology, args.log_dir)
+        for name, values in [
+            *autostart_overrides(topology, args.autostart).items(),
+            *(live.overrides.items() if live is not None else ()),
+        ]:
+            overrides[name] = {**overrides.get(name, {}), **values}
+        deployment = Deployment(topology, clock=clock, overrides=overrides, **on_node)
+        for line in live.describe() if live is not None else ():
+            console.print(f"[dim]{line}[/dim]")
+        hint = start_hint(deployment)
+        if hint is not None:
+            console.print(f"[yellow]{hint}[/yellow]")
         if not args.quiet:
 
             def show(record: EventRecord) -> None:
@@ -88,7 +115,14 @@ def _run(args: argparse.Namespace) -> int:
             await run_with_transport(
                 deployment,
                 args,
-                lambda: run_with_ground(deployment, args, deployment.run(args.duration), console),
+                lambda: run_with_ground(
+                    deployment,
+                    args,
+                    run_with_simulation(
+                        deployment, live, args.duration, lambda m: console.print(f"[dim]{m}[/dim]")
+                    ),
+                    console,
+                ),
                 console,
             )
         finally:

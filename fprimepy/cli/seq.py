@@ -1,9 +1,10 @@
 """``fprimepy seq check|run FILE``: check a command sequence, or run it on a deployment.
 
 ``fprimepy seq run FILE TOPOLOGY`` runs the deployment here for the length of the sequence;
-``fprimepy seq run FILE --connect HOST:PORT --dictionary D`` sends it to a ``fprimepy run --serve``.
-Every line is checked first; a bad one is reported as ``file:line:col`` and nothing is sent. The exit
-status is 0 when every command answered OK, otherwise the failing command's response code.
+``fprimepy seq run FILE --connect HOST:PORT`` sends it to a ``fprimepy run --serve``, checked
+against the dictionary the server sends (``--dictionary FILE`` overrides it). Every line is checked
+first; a bad one is reported as ``file:line:col`` and nothing is sent. The exit status is 0 when
+every command answered OK, otherwise the failing command's response code.
 """
 
 from __future__ import annotations
@@ -20,11 +21,23 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     check.add_argument("file", help="sequence file")
     check.add_argument("dictionary", metavar="DICTIONARY", help="JSON dictionary or topology YAML")
     check.set_defaults(func=_check)
-    run = verbs.add_parser("run", help="run a sequence")
+    run = verbs.add_parser(
+        "run",
+        help="run a sequence",
+        description="Run a sequence on TOPOLOGY here, or --connect to a 'fprimepy run --serve'. "
+        "Over --connect the dictionary comes from the server; --dictionary FILE overrides it.",
+    )
     run.add_argument("file", help="sequence file")
     run.add_argument("topology", nargs="?", default=None, help="run this topology here")
-    run.add_argument("--connect", default=None, metavar="HOST:PORT")
-    run.add_argument("--dictionary", default=None, metavar="FILE")
+    run.add_argument(
+        "--connect", default=None, metavar="HOST:PORT", help="send it to a 'fprimepy run --serve'"
+    )
+    run.add_argument(
+        "--dictionary",
+        default=None,
+        metavar="FILE",
+        help="with --connect: JSON dictionary or topology YAML (default: the server's)",
+    )
     run.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
     run.set_defaults(func=_run)
 
@@ -52,40 +65,40 @@ def _run(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
+    from fprimepy.console import time_text
     from fprimepy.core.fw import CmdResponse
     from fprimepy.gds.dictionary import load_dictionary
     from fprimepy.gds.sequence import Step, load_sequence, run_sequence
     from fprimepy.gds.session import open_ground, remote_dictionary
 
-    dictionary = (
-        (
-            remote_dictionary(args.dictionary)
-            if args.connect
-            else load_dictionary(args.topology or "")
-        )
-        if (args.connect or args.topology)
-        else None
-    )
-    if dictionary is None:
+    if not (args.connect or args.topology):
         from fprimepy.errors import InputError
 
         raise InputError("seq run needs a TOPOLOGY to run here, or --connect HOST:PORT")
-    sequence = load_sequence(args.file, dictionary)
+    # checked before anything runs; over --connect without a file, once the server's has come
+    dictionary = (
+        remote_dictionary(args.dictionary) if args.connect else load_dictionary(args.topology)
+    )
+    sequence = load_sequence(args.file, dictionary) if dictionary is not None else None
     console = Console(highlight=False, soft_wrap=True)
 
     def show(step: Step, response: CmdResponse, at: float) -> None:
         console.print(
-            f"{at:.6f} {args.file}:{step.line} {step.command.name}: {response.name}", markup=False
+            f"{time_text(at)} {args.file}:{step.line} {step.command.name}: {response.name}",
+            markup=False,
         )
 
     async def main() -> int:
         async with open_ground(
             topology=args.topology,
             connect=args.connect,
-            dictionary=args.dictionary,
+            dictionary=dictionary if args.connect else None,
             virtual_time=args.virtual_time,
         ) as ground:
-            result = await run_sequence(sequence, ground, on_step=show)
+            steps = sequence
+            if steps is None:
+                steps = load_sequence(args.file, ground.dictionary)
+            result = await run_sequence(steps, ground, on_step=show)
         failed = result.failed
         return 0 if failed is None else int(failed[1])
 

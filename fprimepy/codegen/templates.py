@@ -106,14 +106,17 @@ def action_module(m: MissionModel, action: str, kind: str) -> str:
     base = KIND_CLASS[kind]
     if kind == "sync":
         body = '''    def perform(self) -> None:
-        """The action. This stand-in does nothing and finishes at once; write the real one here."""
-        return None
+        """The action: write the real one here. This template does nothing and finishes at once;
+        ``template_done`` says so in the log ("template action (edit ...) completed")."""
+        self.template_done(__file__)
 '''
     else:
         body = '''    async def perform(self) -> None:
-        """The action. This stand-in waits ``duration`` seconds (the thesis's demonstration actions);
-        write the real one here."""
+        """The action: write the real one here. This template waits ``duration`` seconds (the
+        thesis's demonstration actions); ``template_done`` says so in the log ("template action
+        (edit ...) completed after 1 s")."""
         await self.clock.sleep(self.duration)
+        self.template_done(__file__)
 '''
     return f'''"""{m.title}'s action ``{action}`` ({KIND_TEXT[kind]}).
 

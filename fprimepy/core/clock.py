@@ -4,6 +4,14 @@
 to (:meth:`VirtualClock.advance`) or, with ``autojump=True``, jumps to the next deadline whenever every
 task is blocked (as trio's ``MockClock(autojump_threshold=0)``), so that simulations run faster than
 real time and tests are deterministic.
+
+Every clock also has an ``epoch``: the Unix time of its zero. :meth:`Clock.workstation_time`
+(``epoch + now()``) is what time tags carry (F Prime's ``TB_WORKSTATION_TIME``). For the real clock
+the epoch is the wall-clock time at the moment it is first read, so its time tags are Unix time, as
+F Prime's ``Svc.PosixTime`` gives; unlike a fresh ``time.time()`` for each tag they never go
+backwards when the system clock is stepped. A virtual clock's epoch is whatever it is given: 0 by
+default (time tags are then the seconds since the start, which keeps tests and simulations
+deterministic); ``fprimepy run --virtual-time`` gives it the wall-clock time at the start of the run.
 """
 
 from __future__ import annotations
@@ -11,6 +19,7 @@ from __future__ import annotations
 import asyncio
 import heapq
 import itertools
+import time
 from abc import ABC, abstractmethod
 
 __all__ = ("Clock", "RealClock", "VirtualClock", "settle")
@@ -19,9 +28,18 @@ __all__ = ("Clock", "RealClock", "VirtualClock", "settle")
 class Clock(ABC):
     """A source of time in seconds and a way to sleep until a moment of it."""
 
+    @property
+    @abstractmethod
+    def epoch(self) -> float:
+        """The Unix time (seconds since 1970 UTC) of the clock's zero."""
+
     @abstractmethod
     def now(self) -> float:
-        """Seconds since the clock's epoch (the deployment's start for the virtual clock)."""
+        """Seconds since the clock's zero (the deployment's start)."""
+
+    def workstation_time(self) -> float:
+        """Unix seconds now, on this clock: ``epoch + now()`` (what time tags carry)."""
+        return self.epoch + self.now()
 
     @abstractmethod
     async def sleep_until(self, deadline: float) -> None:
@@ -32,16 +50,26 @@ class Clock(ABC):
 
 
 class RealClock(Clock):
-    """Wall-clock time, read from the running event loop's monotonic clock."""
+    """Wall-clock time, read from the running event loop's monotonic clock.
+
+    Its zero is the first reading (inside the running loop); its epoch is the Unix time then.
+    """
 
     def __init__(self) -> None:
-        self._epoch: float | None = None
+        self._start: float | None = None
+        self._epoch = 0.0
+
+    @property
+    def epoch(self) -> float:
+        if self._start is None:
+            self.now()
+        return self._epoch
 
     def now(self) -> float:
         t = asyncio.get_running_loop().time()
-        if self._epoch is None:
-            self._epoch = t
-        return t - self._epoch
+        if self._start is None:
+            self._start, self._epoch = t, time.time()
+        return t - self._start
 
     async def sleep_until(self, deadline: float) -> None:
         await asyncio.sleep(max(0.0, deadline - self.now()))
@@ -64,14 +92,23 @@ async def settle(max_rounds: int = 10_000) -> None:
 
 
 class VirtualClock(Clock):
-    """Time that moves only when advanced. Sleepers are woken in deadline order (FIFO among equals)."""
+    """Time that moves only when advanced. Sleepers are woken in deadline order (FIFO among equals).
 
-    def __init__(self, start: float = 0.0, *, autojump: bool = False) -> None:
+    ``epoch`` is the Unix time that virtual second 0 stands for in time tags (default 0: time tags
+    are virtual seconds; pass ``time.time()`` for tags a ground system shows as today's date).
+    """
+
+    def __init__(self, start: float = 0.0, *, autojump: bool = False, epoch: float = 0.0) -> None:
         self._now = start
+        self._epoch = epoch
         self._sleepers: list[tuple[float, int, asyncio.Future[None]]] = []
         self._seq = itertools.count()
         self.autojump = autojump
         self._added = asyncio.Event()
+
+    @property
+    def epoch(self) -> float:
+        return self._epoch
 
     def now(self) -> float:
         return self._now

@@ -461,12 +461,13 @@ class Component:
 
     # ------------------------------------------------------------------ events and telemetry
     def time(self) -> Time:
-        """The current time: from ``timeGetOut`` when connected, else from the runtime's clock."""
+        """The current time: from ``timeGetOut`` when connected, else the runtime clock's
+        workstation time (as the time source gives)."""
         get = self.__dict__["timeGetOut"]
         if get.connected[0]:
             t: Time = get()
             return t
-        return Time.from_float(self.clock.now())
+        return Time.from_float(self.clock.workstation_time())
 
     def _log(self, spec: EventSpec, args: tuple[Any, ...]) -> None:
         if spec.throttle is not None and self._throttled(spec):

@@ -65,7 +65,7 @@ class Time:
 
     seconds: int = 0
     useconds: int = 0
-    base: int = 2  # TB_PROC_TIME
+    base: int = 2  # TB_WORKSTATION_TIME (TB_PROC_TIME is 1)
     context: int = 0
 
     @classmethod

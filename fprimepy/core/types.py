@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import enum
 import struct
+import sys
 from dataclasses import dataclass
 from typing import Annotated, Any, get_args, get_origin
 
@@ -33,6 +34,8 @@ __all__ = (
     "String",
     "deserialize",
     "fw_type_of",
+    "module_path",
+    "qualified_type_name",
     "serialize",
 )
 
@@ -136,3 +139,22 @@ def deserialize(annotation: Any, data: bytes, offset: int = 0) -> tuple[Any, int
     if isinstance(py, type) and issubclass(py, enum.IntEnum):
         value = py(value)
     return value, offset + struct.calcsize(t.fmt)
+
+
+def module_path(cls: type) -> tuple[str, ...]:
+    """The module a type is known by: its Python package if that exports it, else its module.
+
+    Both dictionaries and the FPP export name user types (enums, ports) this way, so that
+    ``fprimepy dict`` and ``fpp-to-dict`` on the export agree.
+    """
+    parts = tuple(cls.__module__.split("."))
+    if len(parts) > 1:
+        package = sys.modules.get(".".join(parts[:-1]))
+        if package is not None and getattr(package, cls.__name__, None) is cls:
+            return parts[:-1]
+    return parts
+
+
+def qualified_type_name(cls: type) -> str:
+    """``module_path(cls)`` and the class name, dotted (``components.demo.SignalType``)."""
+    return ".".join((*module_path(cls), cls.__name__))

@@ -9,7 +9,6 @@ export keeps its module's path (``components.mission.ports``). F Prime's own cla
 from __future__ import annotations
 
 import enum
-import sys
 from dataclasses import dataclass, field
 
 from fprimepy.core.fw import (
@@ -26,6 +25,7 @@ from fprimepy.core.fw import (
     TimeGet,
     Tlm,
 )
+from fprimepy.core.types import module_path
 from fprimepy.errors import InputError
 from fprimepy.fpp.names import qualified
 
@@ -48,16 +48,6 @@ FRAMEWORK_PORTS: dict[type, tuple[str, ...]] = {
     PrmSet: ("Fw", "PrmSet"),
     Sched: ("Svc", "Sched"),
 }
-
-
-def module_path(cls: type) -> tuple[str, ...]:
-    """The FPP module of a class: its Python package if that exports it, else its Python module."""
-    parts = tuple(cls.__module__.split("."))
-    if len(parts) > 1:
-        package = sys.modules.get(".".join(parts[:-1]))
-        if package is not None and getattr(package, cls.__name__, None) is cls:
-            return parts[:-1]
-    return parts
 
 
 @dataclass

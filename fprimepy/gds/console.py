@@ -32,7 +32,7 @@ from rich.console import Console, RenderableType
 from rich.table import Table
 from rich.text import Text
 
-from fprimepy.console.records import event_text
+from fprimepy.console.records import event_text, time_text
 from fprimepy.core.events import python_format
 from fprimepy.core.fw import CmdResponse, EventRecord, Severity, TlmRecord
 from fprimepy.errors import InputError
@@ -78,7 +78,7 @@ class ConsoleState:
 
     # ------------------------------------------------------------------ records
     def add_event(self, record: EventRecord) -> None:
-        self.lines.append((record, event_text(record)))
+        self.lines.append((record, event_text(record, date=False)))
         if self.log is not None:
             self.log.event(record)
         self.changed()
@@ -115,7 +115,7 @@ class ConsoleState:
                     shown = str(value)
             else:
                 shown = str(value)
-            table.add_row(name, shown, str(record.time))
+            table.add_row(name, shown, time_text(record.time, date=False))
         return table
 
     # ------------------------------------------------------------------ the command line

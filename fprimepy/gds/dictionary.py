@@ -32,6 +32,7 @@ from fprimepy.core.types import (
     String,
     base_type,
     fw_type_of,
+    qualified_type_name,
 )
 from fprimepy.errors import InputError, Location
 from fprimepy.gds.packets import PacketType
@@ -238,7 +239,7 @@ class Dictionary:
         return (
             _FW_ENUMS.get(cls_)
             or getattr(cls_, "__fprimepy_qualified__", None)
-            or (f"{self.name}.{cls_.__name__}")
+            or qualified_type_name(cls_)  # as the FPP export names it
         )
 
     def _type_json(self, annotation: Any, enums: dict[str, type[enum.IntEnum]]) -> dict[str, Any]:
@@ -321,12 +322,16 @@ class Dictionary:
             "telemetryPacketSets": [],
         }
 
+    def to_json_text(self) -> str:
+        """The JSON dictionary as ``fprimepy dict`` writes it (and a server sends it)."""
+        return json.dumps(self.to_json(), indent=2) + "\n"
+
     def write(self, path: Path | str) -> None:
         """Write the JSON dictionary (atomically: a temporary file, then rename)."""
         target = Path(path)
         target.parent.mkdir(parents=True, exist_ok=True)
         tmp = target.with_name(f".{target.name}.tmp")
-        tmp.write_text(json.dumps(self.to_json(), indent=2) + "\n", encoding="utf-8")
+        tmp.write_text(self.to_json_text(), encoding="utf-8")
         tmp.replace(target)
 
     @classmethod

@@ -6,12 +6,16 @@ subscriptions, ``await ground.command(name, values)`` returning the command's re
 deployment's time. Over the link the response is read from the dispatcher's events, as F Prime's
 ground system does: ``OpCodeCompleted`` (OK), ``OpCodeError`` (its error code) or
 ``InvalidCommand`` (INVALID_OPCODE), for the oldest outstanding command with that opcode.
+
+A :class:`RemoteGround` made without a dictionary asks the server for it right after connecting
+(:mod:`fprimepy.gds.dictlink`), so ``--connect`` needs no dictionary file.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import random
 import time
 from collections import deque
 from collections.abc import Callable, Sequence
@@ -20,6 +24,12 @@ from typing import Any, Protocol
 from fprimepy.core.fw import CmdResponse, EventRecord, TlmRecord
 from fprimepy.gds.codec import decode_event, decode_telemetry, encode_args
 from fprimepy.gds.dictionary import CommandDef, Dictionary
+from fprimepy.gds.dictlink import (
+    DICTIONARY_WAIT,
+    DictionaryReceiver,
+    DictionaryUnavailable,
+    is_dictionary_packet,
+)
 from fprimepy.gds.framing import make_framing
 from fprimepy.gds.link import PacketStream
 from fprimepy.gds.packets import (
@@ -39,7 +49,8 @@ TlmCallback = Callable[[TlmRecord], None]
 class Ground(Protocol):
     """A deployment as the ground sees it."""
 
-    dictionary: Dictionary
+    @property
+    def dictionary(self) -> Dictionary: ...
 
     def on_event(self, callback: EventCallback) -> None: ...
 
@@ -52,7 +63,8 @@ class Ground(Protocol):
         """Send a command whose arguments are already serialized; return its response."""
 
     def now(self) -> float:
-        """The deployment's time in seconds (what time tags and absolute sequence times use)."""
+        """The deployment's time in seconds (what time tags and absolute sequence times use:
+        Unix time on the real clock, the virtual clock's epoch plus its seconds otherwise)."""
 
     async def sleep(self, seconds: float) -> None:
         """Wait on the deployment's clock."""
@@ -120,7 +132,7 @@ class LocalGround:
         get = getattr(source, "timeGetPort", None)
         if get is not None:
             return float(get(0))
-        now: float = self.deployment.clock.now()
+        now: float = self.deployment.clock.workstation_time()
         return now
 
     async def sleep(self, seconds: float) -> None:
@@ -128,10 +140,15 @@ class LocalGround:
 
 
 class RemoteGround:
-    """A deployment across the ground link (``fprimepy run --serve``), F Prime framing."""
+    """A deployment across the ground link (``fprimepy run --serve``), F Prime framing.
 
-    def __init__(self, dictionary: Dictionary, *, framing: str = "fprime") -> None:
-        self.dictionary = dictionary
+    Without a ``dictionary``, :meth:`connect` gets the server's.
+    """
+
+    def __init__(self, dictionary: Dictionary | None = None, *, framing: str = "fprime") -> None:
+        self._dictionary = dictionary
+        self._receiver: DictionaryReceiver | None = None
+        self._dictionary_ready: asyncio.Future[Dictionary] | None = None
         self.framing_name = framing
         self.tracker = ResponseTracker()
         self._events: list[EventCallback] = [self.tracker.observe]
@@ -141,11 +158,27 @@ class RemoteGround:
         self.bad_packets = 0
         self.closed = asyncio.Event()
 
-    async def connect(self, host: str, port: int, *, within: float = 5.0) -> None:
-        """Connect to a serving deployment.
+    @property
+    def dictionary(self) -> Dictionary:
+        """The deployment's dictionary (given, or received while connecting)."""
+        if self._dictionary is None:
+            raise RuntimeError("the dictionary has not been received: connect first")
+        return self._dictionary
+
+    async def connect(
+        self,
+        host: str,
+        port: int,
+        *,
+        within: float = 5.0,
+        dictionary_within: float = DICTIONARY_WAIT,
+    ) -> None:
+        """Connect to a serving deployment; without a dictionary, get the server's.
 
         Raises:
             ConnectionError: if nothing answers at ``host:port`` within ``within`` seconds.
+            DictionaryUnavailable: if the dictionary is needed and the server has not sent it
+                within ``dictionary_within`` seconds (an old server, a fprime-gds-like peer).
         """
         try:
             reader, writer = await asyncio.wait_for(asyncio.open_connection(host, port), within)
@@ -156,6 +189,27 @@ class RemoteGround:
         self._stream = PacketStream(reader, writer, make_framing(self.framing_name, "ground"))
         self._stream.start()
         self._reader_task = asyncio.get_running_loop().create_task(self._read())
+        if self._dictionary is None:
+            try:
+                await self._fetch_dictionary(f"{host}:{port}", dictionary_within)
+            except BaseException:
+                await self.close()
+                raise
+
+    async def _fetch_dictionary(self, where: str, within: float) -> None:
+        assert self._stream is not None
+        receiver = DictionaryReceiver(random.getrandbits(32), where)
+        ready: asyncio.Future[Dictionary] = asyncio.get_running_loop().create_future()
+        self._receiver, self._dictionary_ready = receiver, ready
+        self._stream.send(receiver.request())
+        try:
+            self._dictionary = await asyncio.wait_for(ready, within)
+        except TimeoutError:
+            raise receiver.fail(
+                f"sent no dictionary within {within:g} s (not a 'fprimepy run --serve'?)"
+            ) from None
+        finally:
+            self._receiver = self._dictionary_ready = None
 
     async def _read(self) -> None:
         assert self._stream is not None
@@ -164,16 +218,39 @@ class RemoteGround:
                 self._downlink(packet)
         finally:
             self.closed.set()
+            ready, receiver = self._dictionary_ready, self._receiver
+            if ready is not None and receiver is not None and not ready.done():
+                ready.set_exception(
+                    receiver.fail("closed the connection without sending its dictionary")
+                )
+
+    def _receive_dictionary(self, packet: bytes) -> None:
+        receiver, ready = self._receiver, self._dictionary_ready
+        if receiver is None or ready is None or ready.done():
+            return
+        try:
+            dictionary = receiver.feed(packet)
+        except DictionaryUnavailable as exc:
+            ready.set_exception(exc)
+            return
+        if dictionary is not None:
+            ready.set_result(dictionary)
 
     def _downlink(self, packet: bytes) -> None:
+        if is_dictionary_packet(packet):
+            self._receive_dictionary(packet)
+            return
+        dictionary = self._dictionary
+        if dictionary is None:
+            return  # before the dictionary arrives nothing can be decoded (nor anyone listens)
         try:
             decoded = decode_packet(packet)
             if isinstance(decoded, EventPacket):
-                record = decode_event(self.dictionary, decoded)
+                record = decode_event(dictionary, decoded)
                 for callback in self._events:
                     callback(record)
             elif isinstance(decoded, TelemetryPacket):
-                for tlm in decode_telemetry(self.dictionary, decoded):
+                for tlm in decode_telemetry(dictionary, decoded):
                     for tcb in self._telemetry:
                         tcb(tlm)
             else:

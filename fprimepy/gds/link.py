@@ -12,12 +12,22 @@ accepts ground clients such as ``fprimepy gds --connect``. Either way:
   Nothing is dropped: a slow peer's packets wait in its queue (a writer task awaits ``drain``).
   As in F Prime, what happens while no peer is connected is not downlinked. Telemetry goes down as
   it is written (the telemetry store's subscription), not batched on the store's ``Run`` tick.
+* time tags are the deployment's (``TB_WORKSTATION_TIME``: Unix time on the real clock, so
+  fprime-gds shows today's date; on ``fprimepy run --virtual-time`` the wall-clock time of the start
+  plus the virtual seconds). Events, and telemetry, whose tag repeats the previous one go out a
+  microsecond apart (:class:`~fprimepy.gds.packets.RisingTimeTags`): ``fprime-cli events`` would
+  show only the first of them.
+
+A client that asks for the dictionary (``fprimepy cmd|gds|seq run --connect`` without
+``--dictionary``) gets it from the server, on its connection only (:mod:`fprimepy.gds.dictlink`);
+a client that does not ask, such as fprime-gds, never sees that exchange.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import dataclasses
 from collections.abc import Callable, Coroutine
 from typing import Any, Literal, TypeVar
 
@@ -25,8 +35,9 @@ from fprimepy.core.fw import EventRecord, TlmRecord
 from fprimepy.errors import RuntimeFault
 from fprimepy.gds.codec import event_packet, telemetry_packet
 from fprimepy.gds.dictionary import Dictionary
+from fprimepy.gds.dictlink import MAX_REQUESTS, DictionaryServer, is_dictionary_packet
 from fprimepy.gds.framing import Framing, make_framing
-from fprimepy.gds.packets import CommandPacket, PacketError, decode_packet
+from fprimepy.gds.packets import CommandPacket, PacketError, RisingTimeTags, decode_packet
 
 __all__ = ("GroundLink", "LinkStatistics", "PacketStream")
 
@@ -131,6 +142,9 @@ class GroundLink:
         make_framing(framing)  # reject an unknown name now
         self.dictionary = dictionary or Dictionary.from_topology(deployment.topology)
         self.stats = LinkStatistics()
+        self._event_tags = RisingTimeTags()
+        self._tlm_tags = RisingTimeTags()
+        self.dictionary_server = DictionaryServer(self.dictionary)
         self.peers: list[PacketStream] = []
         self._server: asyncio.Server | None = None
         self._connected = asyncio.Event()
@@ -146,6 +160,9 @@ class GroundLink:
     def _on_event(self, record: EventRecord) -> None:
         if not self.peers:
             return
+        tag = self._event_tags(record.time)
+        if tag is not record.time:
+            record = dataclasses.replace(record, time=tag)
         try:
             packet = event_packet(self.dictionary, record)
         except (PacketError, ValueError, TypeError):
@@ -156,6 +173,9 @@ class GroundLink:
     def _on_telemetry(self, record: TlmRecord) -> None:
         if not self.peers:
             return
+        tag = self._tlm_tags(record.time)
+        if tag is not record.time:
+            record = dataclasses.replace(record, time=tag)
         try:
             packet = telemetry_packet(self.dictionary, record)
         except (PacketError, ValueError, TypeError):
@@ -186,6 +206,15 @@ class GroundLink:
         self.stats.commands += 1
         submit(decoded.opcode, decoded.args)
 
+    def _answer_dictionary(self, stream: PacketStream, packet: bytes, count: int) -> None:
+        """Send the dictionary to the peer that asked (only to it, at most MAX_REQUESTS times)."""
+        answer = self.dictionary_server.answer(packet) if count <= MAX_REQUESTS else None
+        if answer is None:
+            self.stats.bad_packets += 1
+            return
+        for reply in answer:
+            stream.send(reply)
+
     async def _session(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
         stream = PacketStream(reader, writer, make_framing(self.framing_name, "flight"))
         peer = writer.get_extra_info("peername")
@@ -195,9 +224,14 @@ class GroundLink:
         self.peers.append(stream)
         self.stats.connections += 1
         self._connected.set()
+        requests = 0
         try:
             async for packet in stream.packets():
-                self._uplink(packet)
+                if is_dictionary_packet(packet):
+                    requests += 1
+                    self._answer_dictionary(stream, packet, requests)
+                else:
+                    self._uplink(packet)
         finally:
             self.peers.remove(stream)
             self.note(f"ground link: {where} disconnected")

@@ -7,6 +7,9 @@ All big-endian (fprime-gds 4.4.1 ``encoders/cmd_encoder.py``, ``decoders/event_d
     Event     : [desc=2 : U16][event id : U32][Fw::Time][arg1][arg2]...
     Telemetry : [desc=1 : U16]{[chan id : U32][Fw::Time][value]}+
     Fw::Time  : [timeBase : U16][timeContext : U8][seconds : U32][useconds : U32]   (11 bytes)
+
+fprimepy's time tags are ``TB_WORKSTATION_TIME`` (2): Unix seconds (see :mod:`fprimepy.core.clock`).
+:class:`RisingTimeTags` keeps a downlink's tags from repeating (see :mod:`fprimepy.gds.link`).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ __all__ = (
     "Packet",
     "PacketError",
     "PacketType",
+    "RisingTimeTags",
     "TelemetryPacket",
     "decode_packet",
     "decode_time",
@@ -71,6 +75,36 @@ def decode_time(data: bytes, offset: int = 0) -> Time:
     except struct.error as exc:
         raise PacketError(f"time tag truncated at byte {offset}") from exc
     return Time(seconds, useconds, base, context)
+
+
+class RisingTimeTags:
+    """Makes repeated time tags of a packet stream strictly increasing, a microsecond apart.
+
+    fprime-gds keeps its histories in time-tag order and ``fprime-cli events`` (following, without
+    ``-t``) shows next only an item *later* than the last one shown, so of several packets with the
+    same tag it shows the first alone. On a virtual clock every event of one instant has the same
+    tag (a command's ``OpCodeDispatched``, its events and ``OpCodeCompleted``, for instance). A tag
+    equal to the previous one, or within the microseconds already used up by such a run, goes out
+    1 µs after the last tag sent; a later tag goes out as it is, and so does an earlier one (out of
+    order: fprime-gds sorts it in), so a tag moves by at most the length of a run of equal tags.
+    """
+
+    def __init__(self) -> None:
+        self._key: tuple[int, int] | None = None  # (base, context) of the run
+        self._given = 0  # the latest tag received, in microseconds
+        self._sent = 0  # the latest tag sent, in microseconds
+
+    def __call__(self, t: Time) -> Time:
+        micros = t.seconds * 1_000_000 + t.useconds
+        key = (t.base, t.context)
+        if key != self._key or micros > self._sent:
+            self._key, self._given, self._sent = key, micros, micros
+            return t
+        if micros < self._given:
+            return t
+        self._given = micros
+        self._sent += 1
+        return Time(self._sent // 1_000_000, self._sent % 1_000_000, t.base, t.context)
 
 
 def encode_command(opcode: int, args: bytes = b"") -> bytes:

@@ -1,7 +1,9 @@
 """Run logs: every event, telemetry update and command of a console run, as JSON lines.
 
 A log folder holds ``events.jsonl``, ``telemetry.jsonl`` and ``commands.jsonl``; each line is one
-record, flushed as it is written, so a run that ends abruptly keeps what it saw.
+record, flushed as it is written, so a run that ends abruptly keeps what it saw. ``time`` is the
+record's time tag in seconds (Unix time on the real clock; see :mod:`fprimepy.core.clock`), a
+command's the deployment's time when it was sent.
 ``fprimepy log show DIR`` reads them back with the console's filters (:class:`EventFilter`).
 """
 

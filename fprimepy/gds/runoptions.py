@@ -1,7 +1,7 @@
 """The ground options of ``fprimepy run``: ``--gds HOST:PORT`` (a client of a ground system such as
 fprime-gds, which listens), ``-a/--address`` and ``-p/--port`` (how ``fprime-gds --app`` launches an
 application: ``<app> -p PORT -a ADDRESS``), ``--serve HOST:PORT`` (a server for ``fprimepy gds
---connect`` and ``fprimepy cmd``) and ``--framing fprime|ccsds``.
+--connect`` and ``fprimepy cmd``, which get the dictionary from it) and ``--framing fprime|ccsds``.
 
 fprime-gds launches an ``--app`` as ``<app> -p PORT -a ADDRESS`` (with ``-d DEPLOYMENT_DIR`` when
 not inside an F Prime project), so a two-line wrapper script makes a fprimepy deployment its app::
@@ -33,7 +33,11 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
         "-p", "--port", type=int, default=None, metavar="PORT", help="ground system port"
     )
     g.add_argument(
-        "--serve", default=None, metavar="HOST:PORT", help="accept ground clients (fprimepy gds)"
+        "--serve",
+        default=None,
+        metavar="HOST:PORT",
+        help="accept ground clients (fprimepy gds|cmd|seq run --connect; they get the dictionary "
+        "from it)",
     )
     g.add_argument(
         "--framing",

@@ -1,4 +1,8 @@
-"""Opening a ground session for the command line: a deployment in this process, or a connection."""
+"""Opening a ground session for the command line: a deployment in this process, or a connection.
+
+A connection takes its dictionary from ``--dictionary FILE`` or ``$FPRIMEPY_DICTIONARY`` when one is
+given, otherwise from the server (:mod:`fprimepy.gds.dictlink`).
+"""
 
 from __future__ import annotations
 
@@ -19,19 +23,16 @@ __all__ = ("DICTIONARY_ENV", "default_log_dir", "open_ground", "remote_dictionar
 DICTIONARY_ENV = "FPRIMEPY_DICTIONARY"
 
 
-def remote_dictionary(path: str | None) -> Dictionary:
-    """The dictionary for ``--connect``: ``--dictionary`` or ``$FPRIMEPY_DICTIONARY``.
+def remote_dictionary(path: str | None) -> Dictionary | None:
+    """The dictionary for ``--connect`` given here: ``--dictionary`` or ``$FPRIMEPY_DICTIONARY``.
+
+    ``None`` when neither is given: the server sends its own.
 
     Raises:
-        InputError: if neither is given.
+        InputError: if the file cannot be read as a dictionary or a topology.
     """
     chosen = path or os.environ.get(DICTIONARY_ENV)
-    if not chosen:
-        raise InputError(
-            "--connect needs the deployment's dictionary: --dictionary FILE (a JSON dictionary "
-            f"from 'fprimepy dict', or the topology YAML), or ${DICTIONARY_ENV}"
-        )
-    return load_dictionary(chosen)
+    return load_dictionary(chosen) if chosen else None
 
 
 def default_log_dir() -> Path:
@@ -43,24 +44,27 @@ async def open_ground(
     *,
     topology: str | None,
     connect: str | None,
-    dictionary: str | None,
+    dictionary: str | Dictionary | None,
     virtual_time: bool = False,
     overrides: dict[str, dict[str, Any]] | None = None,
     prepare: Callable[[Any], None] | None = None,
 ) -> AsyncIterator[Any]:
     """A running :class:`~fprimepy.gds.ground.Ground`: ``topology`` runs here, ``connect`` attaches.
 
-    ``prepare(ground)`` is called before the deployment starts (so it sees the start-up events).
+    ``dictionary`` (a file, or one already loaded) is for ``connect``; without it the server's is
+    used. ``prepare(ground)`` is called before the deployment starts (so it sees the start-up
+    events).
 
     Raises:
-        InputError: if neither or both are given.
+        InputError: if neither or both are given, or the server cannot give its dictionary.
         RuntimeFault: if the connection fails.
     """
     if (topology is None) == (connect is None):
         raise InputError("give a TOPOLOGY to run here, or --connect HOST:PORT, not both")
     if connect is not None:
         host, port = parse_address(connect, option="--connect")
-        remote = RemoteGround(remote_dictionary(dictionary))
+        given = dictionary if isinstance(dictionary, Dictionary) else remote_dictionary(dictionary)
+        remote = RemoteGround(given)
         try:
             await remote.connect(host, port)
         except ConnectionError as exc:

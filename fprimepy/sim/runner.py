@@ -5,7 +5,9 @@ configuration and strategy), builds the :class:`~fprimepy.sim.World` with one ve
 the place its strategy starts, and writes ``simulation.yaml`` beside ``topology.yaml``: the same
 topology with the Start, Move and action components replaced by the simulator's
 (``components.sim``) and one stepping component ``<robot>Sim`` per robot. The world reaches the
-components as init arguments (``Deployment(overrides=...)``).
+components as init arguments (``Deployment(overrides=...)``). The pieces are public for the nodes of
+a distributed deployment (:mod:`fprimepy.sim.live`): :func:`use_simulator` swaps the classes in a
+topology's data, :func:`build_world` and :func:`robot_overrides` give the components their world.
 
 :func:`simulate` runs it on the virtual clock (as fast as the machine allows, in event order),
 applies the scenario's timeline through ``envManager.SET_ENV``, pauses the robots at the end
@@ -17,7 +19,7 @@ from __future__ import annotations
 import asyncio
 import json
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -36,11 +38,17 @@ from fprimepy.sim.world import EnvChange, World
 __all__ = (
     "DEFAULT_BEHAVIOURS",
     "Robot",
+    "RobotInfo",
     "Simulation",
     "SimulationResult",
+    "build_world",
+    "check_scenario",
+    "mission_robots",
     "prepare",
+    "robot_overrides",
     "robots_of",
     "simulate",
+    "use_simulator",
 )
 
 #: what an action does in the simulator when the scenario does not say (by action name)
@@ -66,24 +74,61 @@ _MARKED = {
 
 
 @dataclass(frozen=True)
-class Robot:
-    """One robot of a generated deployment."""
+class RobotInfo:
+    """What a generated deployment's manifest and configuration say about one robot."""
 
     name: str  # the mission's package, e.g. rescap
     title: str  # as in the log, e.g. ResCap
     sensors: tuple[str, ...]
     actions: tuple[tuple[str, str], ...]  # (name, kind)
-    decomposition: Decomposition
-    automaton: Automaton
-    initial_piece: str
 
     @property
     def prefix(self) -> str:
         return self.title[0].lower() + self.title[1:]
 
 
-def robots_of(folder: Path) -> list[Robot]:
-    """The robots of the deployment in ``folder``, in the manifest's order.
+@dataclass(frozen=True)
+class Robot(RobotInfo):
+    """One robot of a generated deployment, with its map and strategy (for the simulator)."""
+
+    decomposition: Decomposition
+    automaton: Automaton
+    initial_piece: str
+
+
+def _manifest(folder: Path) -> Manifest:
+    manifest = Manifest.read(folder)
+    if manifest is None or not manifest.missions:
+        raise InputError(
+            f"{folder} is not a generated deployment (run fprimepy generate)", Location(str(folder))
+        )
+    return manifest
+
+
+def mission_robots(folder: Path) -> list[RobotInfo]:
+    """The robots of the deployment in ``folder`` as its files say (nothing is compiled).
+
+    Raises:
+        InputError: if ``folder`` is not a generated deployment.
+    """
+    robots = []
+    for entry in _manifest(folder).missions:
+        path = folder / entry.name / "config" / "mission.json"
+        config = json.loads(path.read_text(encoding="utf-8"))
+        robots.append(
+            RobotInfo(
+                entry.name,
+                entry.title,
+                tuple(config["sensors"]),
+                tuple((a, config["kinds"][a]) for a in config["actions"]),
+            )
+        )
+    return robots
+
+
+def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot]:
+    """The robots of the deployment in ``folder`` (only those named ``titles``), in the
+    manifest's order.
 
     Raises:
         InputError: if ``folder`` is not a generated deployment, or a mission has no map.
@@ -91,13 +136,11 @@ def robots_of(folder: Path) -> list[Robot]:
     from fprimepy.spec import compile_path
     from fprimepy.synth.formats import read_automaton
 
-    manifest = Manifest.read(folder)
-    if manifest is None or not manifest.missions:
-        raise InputError(
-            f"{folder} is not a generated deployment (run fprimepy generate)", Location(str(folder))
-        )
+    manifest = _manifest(folder)
     robots = []
     for entry in manifest.missions:
+        if titles is not None and entry.title not in titles:
+            continue
         config_dir = folder / entry.name / "config"
         config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
         # the deployment's own copy of the specification, so that the map matches the strategy
@@ -180,7 +223,12 @@ def _vehicle(robot: Robot, setup: RobotSetup, scenario: Scenario) -> Vehicle:
     )
 
 
-def _check_scenario(scenario: Scenario, robots: list[Robot]) -> None:
+def check_scenario(scenario: Scenario, robots: Sequence[RobotInfo]) -> None:
+    """Refuse a scenario that names robots, sensors or actions the deployment does not have.
+
+    Raises:
+        InputError: with the scenario's file and line.
+    """
     import difflib
 
     titles = [r.title for r in robots]
@@ -213,6 +261,59 @@ def _check_scenario(scenario: Scenario, robots: list[Robot]) -> None:
                 )
 
 
+def use_simulator(instances: dict[str, Any], robots: Sequence[RobotInfo]) -> None:
+    """Change a generated topology's ``instances`` (its parsed YAML) in place: each robot's Start,
+    Move and action components become the simulator's (``components.sim``), and its stepping
+    component ``<robot>Sim`` is added. Each keeps its ``init`` (``mission`` names the robot, and so
+    the vehicle it drives); the world comes when the deployment is built (:func:`robot_overrides`).
+    """
+    for robot in robots:
+        p = robot.prefix
+        instances[f"{p}Start"]["class"] = "components.sim.SimStart"
+        instances[f"{p}Move"]["class"] = "components.sim.SimMove"
+        for action, kind in robot.actions:
+            instances[f"{p}_{action}"]["class"] = _KIND_CLASS[kind]
+        base = int(instances[f"{p}Controller"]["base_id"])
+        sim: dict[str, Any] = {
+            "class": "components.sim.SimRobot",
+            "base_id": base + 0x800,
+            "init": {"mission": robot.title},
+        }
+        node = instances[f"{p}Controller"].get("node")
+        if node is not None:
+            sim["node"] = node
+        instances[f"{p}Sim"] = sim
+
+
+def build_world(robots: Sequence[Robot], scenario: Scenario, out: Path | None) -> World:
+    """The world of ``robots``: the first one's map, one vehicle each as the scenario says, placed
+    where its strategy starts; photos go to ``out/photos``.
+
+    Raises:
+        InputError: a vehicle told to avoid a region its map does not have.
+    """
+    world = World(robots[0].decomposition, out_dir=out)
+    for robot in robots:
+        world.add(_vehicle(robot, scenario.robot(robot.title), scenario))
+    return world
+
+
+def robot_overrides(robot: Robot, setup: RobotSetup, world: World) -> dict[str, dict[str, Any]]:
+    """The init arguments that give the simulator's components of ``robot`` (as
+    :func:`use_simulator` made them) the world, the starting piece and their behaviours."""
+    p, common = robot.prefix, {"world": world, "vehicle": robot.title}
+    overrides: dict[str, dict[str, Any]] = {
+        f"{p}Start": dict(common),
+        f"{p}Move": {**common, "region": robot.initial_piece, "stay_time": setup.stay_time},
+        f"{p}Sim": dict(common),
+    }
+    for action, _ in robot.actions:
+        spec = setup.actions.get(action, DEFAULT_BEHAVIOURS.get(action, "mark"))
+        # the component checks that the behaviour exists and fits the action's kind
+        overrides[f"{p}_{action}"] = {**common, "behaviour": spec}
+    return overrides
+
+
 def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
     """Build the world and write ``folder/simulation.yaml`` (see the module's text).
 
@@ -222,10 +323,8 @@ def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
             deployment is built, by the action component.)
     """
     robots = robots_of(folder)
-    _check_scenario(scenario, robots)
-    world = World(robots[0].decomposition, out_dir=out)
-    for robot in robots:
-        world.add(_vehicle(robot, scenario.robot(robot.title), scenario))
+    check_scenario(scenario, robots)
+    world = build_world(robots, scenario, out)
     # the input is good: now the disk
     out.mkdir(parents=True, exist_ok=True)
     for log in ("events.jsonl", "telemetry.jsonl"):  # the loggers append
@@ -233,27 +332,10 @@ def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
     for old in (out / "photos").glob("*.png") if (out / "photos").is_dir() else ():
         old.unlink()
     raw = yaml.safe_load((folder / "topology.yaml").read_text(encoding="utf-8"))
-    instances: dict[str, Any] = raw["instances"]
+    use_simulator(raw["instances"], robots)
     overrides: dict[str, dict[str, Any]] = {}
     for robot in robots:
-        setup = scenario.robot(robot.title)
-        p, common = robot.prefix, {"world": world, "vehicle": robot.title}
-        instances[f"{p}Start"]["class"] = "components.sim.SimStart"
-        instances[f"{p}Move"]["class"] = "components.sim.SimMove"
-        base = int(instances[f"{p}Controller"]["base_id"])
-        instances[f"{p}Sim"] = {"class": "components.sim.SimRobot", "base_id": base + 0x800}
-        overrides[f"{p}Start"] = dict(common)
-        overrides[f"{p}Move"] = {
-            **common,
-            "region": robot.initial_piece,
-            "stay_time": setup.stay_time,
-        }
-        overrides[f"{p}Sim"] = dict(common)
-        for action, kind in robot.actions:
-            spec = setup.actions.get(action, DEFAULT_BEHAVIOURS.get(action, "mark"))
-            instances[f"{p}_{action}"]["class"] = _KIND_CLASS[kind]
-            # the component checks that the behaviour exists and fits the action's kind
-            overrides[f"{p}_{action}"] = {**common, "behaviour": spec}
+        overrides.update(robot_overrides(robot, scenario.robot(robot.title), world))
     overrides["eventLogger"] = {"log_dir": str(out)}
     overrides["tlmStore"] = {"log_dir": str(out)}
     text = (

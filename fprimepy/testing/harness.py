@@ -129,7 +129,9 @@ class ComponentHarness(Generic[C]):
             "event": lambda index, record: self.events.add(record),
             "telemetry": lambda index, record: self.tlm_records.add(record),
             "time get": lambda index: (
-                self._time if self._time is not None else Time.from_float(self.clock.now())
+                self._time
+                if self._time is not None
+                else Time.from_float(self.clock.workstation_time())
             ),
             "param get": lambda index, id: self.params.get(id, (ParamValid.INVALID, b"")),
             "param set": lambda index, id, value: self.saved_params.__setitem__(id, bytes(value)),

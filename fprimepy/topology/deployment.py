@@ -155,17 +155,22 @@ class Deployment:
     async def run(self, duration: float | None = None) -> None:
         """Run until :meth:`stop` is called or ``duration`` seconds of the deployment's clock pass."""
         async with self.running():
-            if duration is None:
-                await self._stop.wait()
-            else:
-                sleeper = asyncio.ensure_future(self.clock.sleep(duration))
-                stopper = asyncio.ensure_future(self._stop.wait())
-                try:
-                    await asyncio.wait((sleeper, stopper), return_when=asyncio.FIRST_COMPLETED)
-                finally:
-                    for f in (sleeper, stopper):
-                        f.cancel()
-                    await asyncio.gather(sleeper, stopper, return_exceptions=True)
+            await self.until_stopped(duration)
+
+    async def until_stopped(self, duration: float | None = None) -> None:
+        """Inside :meth:`running`: return once :meth:`stop` is called or ``duration`` seconds of
+        the deployment's clock have passed."""
+        if duration is None:
+            await self._stop.wait()
+            return
+        sleeper = asyncio.ensure_future(self.clock.sleep(duration))
+        stopper = asyncio.ensure_future(self._stop.wait())
+        try:
+            await asyncio.wait((sleeper, stopper), return_when=asyncio.FIRST_COMPLETED)
+        finally:
+            for f in (sleeper, stopper):
+                f.cancel()
+            await asyncio.gather(sleeper, stopper, return_exceptions=True)
 
     def stop(self) -> None:
         """Ask :meth:`run` to return (safe from a signal handler)."""

@@ -12,7 +12,7 @@ stay on the ground node. ::
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -73,8 +73,13 @@ def assign_nodes(
     nodes: Mapping[str, str] | None = None,
     host: str = "127.0.0.1",
     base_port: int | None = 7447,
+    transform: Callable[[dict[str, Any]], None] | None = None,
 ) -> dict[str, str]:
     """Write a copy of a generated team topology with a ``node:`` on every instance.
+
+    ``transform`` changes the topology's ``instances`` (parsed YAML, in place) before they are
+    placed: e.g. :func:`fprimepy.sim.runner.use_simulator` gives the robots the simulator's
+    components.
 
     ``nodes`` assigns instances explicitly (instance -> node) and wins over a ``node:`` already in
     the file, which wins over the rule above. With
@@ -102,6 +107,8 @@ def assign_nodes(
             "a topology file must be a mapping with 'instances'", Location(str(source), 1, 1)
         )
     instances: dict[str, Any] = raw["instances"]
+    if transform is not None:
+        transform(instances)
     explicit = dict(nodes or {})
     for name in explicit:
         if name not in instances:

@@ -19,8 +19,9 @@ async                                         one-way; the receiving port's queu
                                               applies on arrival
 sync/guarded of an event, telemetry or        one-way (F Prime's hub forwards these one way)
 command-registration pattern
-sync/guarded ``TimeGet``                      the local clock plus the offset measured from the
-                                              time node whenever it (re)appears
+sync/guarded ``TimeGet``                      the local clock's workstation time plus the offset
+                                              measured from the time node whenever it
+                                              (re)appears (:class:`TimeMirror`)
 sync/guarded ``PrmGet``                       request/reply; while the parameter node is away a
                                               read is ``INVALID`` (defaults, with an event)
 other sync/guarded                            request/reply with a timeout; an absent node fails
@@ -320,7 +321,14 @@ class ParamProxy(CallProxy):
 
 
 class TimeMirror:
-    """Stands in for a remote time source: the local clock plus the offset measured from it."""
+    """Stands in for a remote time source: the local clock plus the offset measured from it.
+
+    Time tags are workstation time (Unix seconds, :meth:`~fprimepy.core.clock.Clock.workstation_time`)
+    on every node, so before the first measurement the local clock already agrees with the time
+    node's on one machine; the offset corrects the difference between machines. Every event of a
+    deployment, whichever node emits it, is thus stamped on the time node's clock: a node's log has
+    one clock.
+    """
 
     def __init__(self, link: NodeLink, c: Connection, peer: str) -> None:
         self.link, self.connection, self.peer = link, c, peer
@@ -335,7 +343,7 @@ class TimeMirror:
 
     def _now(self) -> float:
         dep = self.link.deployment
-        return dep.clock.now() if dep is not None else 0.0
+        return dep.clock.workstation_time() if dep is not None else 0.0
 
     def sync(self) -> None:
         """Ask the time node once (without blocking) and keep the offset."""
@@ -367,7 +375,10 @@ class TimeMirror:
         except WireError:
             return
         received = self._now()
-        self.offset = float(remote) - (sent + received) / 2
+        offset = float(remote) - (sent + received) / 2
+        # within the measurement's uncertainty (half the round trip) the clocks agree (one
+        # machine): keep the local clock rather than a delay's noise
+        self.offset = offset if abs(offset) > (received - sent) / 2 else 0.0
         self.base = remote.base
         self.synced = True
 
@@ -682,6 +693,37 @@ class NodeLink:
             except TimeoutError:
                 return False
         return True
+
+    async def wait_for_time(self, within: float = 2.0) -> bool:
+        """Wait (at most ``within`` seconds) until every time mirror whose time node is present
+        has measured its offset; ``True`` if they all have."""
+        deadline = _time.monotonic() + within
+        while not all(m.synced for m in self._mirrors if self.present.get(m.peer, False)):
+            if _time.monotonic() > deadline:
+                return False
+            await asyncio.sleep(0.01)
+        return True
+
+    @property
+    def time_node(self) -> str | None:
+        """The node that runs the topology's time source (``None`` without a ``time`` pattern)."""
+        source = self.topology.spec.patterns.time
+        return self.plan.placement.get(source) if source is not None else None
+
+    def clock_note(self) -> str:
+        """What the times of this node's log are, in one line."""
+        node = self.time_node
+        if node is None:
+            return f"times: node {self.node}'s own clock (the topology has no time source)"
+        if node == self.node:
+            return (
+                f"times: UTC on node {node}'s clock (its time source); every node stamps its "
+                "events on this clock"
+            )
+        return (
+            f"times: UTC on node {node}'s clock (its time source): this node stamps its events "
+            f"with its own clock plus the offset measured from {node}"
+        )
 
     def statistics(self) -> LinkStatistics:
         return LinkStatistics(

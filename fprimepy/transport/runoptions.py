@@ -1,6 +1,10 @@
 """The distributed-deployment options of ``fprimepy run``: ``--node NAME`` runs only that node's
 instances and carries every connection to another node over Zenoh; ``--zenoh-mode``,
 ``--zenoh-listen`` and ``--zenoh-connect`` override the node's entry in ``<topology>.nodes.yaml``.
+
+A node's components start once its peers are present (or ``--zenoh-wait`` has passed) and its time
+tags are on the time node's clock (the offset is measured); the node then prints what its log's
+times are (:meth:`~fprimepy.transport.link.NodeLink.clock_note`).
 """
 
 from __future__ import annotations
@@ -144,4 +148,8 @@ async def run_with_transport(
                     f"[yellow]transport: starting without node(s) {', '.join(missing)} "
                     f"(not present after {link.config.wait:g} s)[/yellow]"
                 )
+        # the components start once this node's time tags are on the time node's clock
+        await link.wait_for_time()
+        if console is not None:
+            console.print(f"[dim]{link.clock_note()}[/dim]")
         return await body()

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
 import sys
 import time
+from datetime import UTC, datetime
 from pathlib import Path
 
 import pytest
@@ -62,6 +64,41 @@ def test_run_for_a_virtual_duration_prints_dispatcher_and_demo_events(
     assert "ACTIVITY_HI counter.Milestone: Count reached 3" in out
     assert "deployment Ref stopped cleanly" in out
     assert (tmp_path / "logs" / "events.jsonl").exists()
+
+
+def _stamp(out: str, text: str) -> datetime:
+    """The UTC time at the start of the first printed line that contains ``text``."""
+    line = next(line for line in out.splitlines() if text in line)
+    return datetime.strptime(line.split()[0], "%Y-%m-%dT%H:%M:%S.%fZ").replace(tzinfo=UTC)
+
+
+def test_run_on_the_real_clock_prints_and_logs_unix_time_tags(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    before = time.time()
+    assert main(["run", str(REF), "--duration", "1.3", "--log-dir", "logs"]) == 0
+    after = time.time()
+    out = capsys.readouterr().out
+    shown = _stamp(out, "counter.Milestone: Count reached 1").timestamp()
+    assert before + 0.9 <= shown <= after
+    events = (tmp_path / "logs" / "events.jsonl").read_text().splitlines()
+    logged = [json.loads(line) for line in events]
+    assert logged and all(before <= e["time"] <= after for e in logged)
+
+
+def test_run_on_virtual_time_starts_its_time_tags_at_the_wall_clock(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    before = time.time()
+    assert main(["run", str(REF), "--duration", "3.05", "--virtual-time"]) == 0
+    after = time.time()
+    out = capsys.readouterr().out
+    start = _stamp(out, "cmdDisp.OpCodeRegistered").timestamp()
+    assert before - 0.01 <= start <= after
+    third = _stamp(out, "counter.Milestone: Count reached 3").timestamp()
+    assert abs(third - start - 3.0) < 0.01  # virtual seconds on top of the wall-clock start
 
 
 def test_run_stops_cleanly_on_sigterm(tmp_path: Path) -> None:

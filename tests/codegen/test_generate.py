@@ -93,6 +93,38 @@ async def test_rescap_takes_a_photo_and_stays_while_a_casualty_is_sensed(
     assert len(regions) == 1  # it stays where it is
 
 
+async def test_generated_action_templates_say_in_the_log_that_they_only_wait(
+    rescap_deployment: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(ROOT)  # the deployment is outside: its path is shown whole
+    seen = await sense(rescap_deployment, 30.0, "enemy", 5.0)
+    done = [e for e in seen if e.name == "TEMPLATE_ACTION"]
+    assert done and done[0].instance == "resCap_attack"
+    attack = rescap_deployment / "rescap" / "actions" / "attack.py"
+    assert done[0].text == (
+        f"[ResCap] attack: template action (edit {attack.resolve()}) completed after 1 s"
+    )
+    assert done[0].severity.name == "WARNING_LO"
+    seen = await sense(rescap_deployment, 25.0, "ground_casualty", 1.0)
+    photo = [e.text for e in seen if e.name == "TEMPLATE_ACTION"]
+    assert photo == [
+        "[ResCap] take_photo: template action "
+        f"(edit {attack.resolve().with_name('take_photo.py')}) completed after 0 s"
+    ]
+
+
+async def test_a_template_inside_the_current_folder_is_named_relative_to_it(
+    rescap_deployment: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(rescap_deployment.parent)
+    seen = await sense(rescap_deployment, 30.0, "enemy", 5.0)
+    texts = [e.text for e in seen if e.name == "TEMPLATE_ACTION"]
+    assert (
+        texts[0]
+        == "[ResCap] attack: template action (edit dep/rescap/actions/attack.py) completed after 1 s"
+    )
+
+
 def test_append_adds_a_robot_and_leaves_the_first_alone(tmp_path: Path) -> None:
     folder = tmp_path / "dep"
     generate(RESCAP, folder, title="ResCap")

@@ -1,8 +1,10 @@
-"""Clocks: the virtual clock wakes sleepers in deadline order; autojump runs to the next deadline."""
+"""Clocks: the virtual clock wakes sleepers in deadline order; autojump runs to the next deadline;
+time tags (workstation time) are Unix time on the real clock, epoch + seconds on a virtual one."""
 
 from __future__ import annotations
 
 import asyncio
+import time
 
 from fprimepy import RealClock, VirtualClock
 
@@ -57,3 +59,24 @@ async def test_real_clock_starts_near_zero_and_sleeps() -> None:
     start = clock.now()
     await clock.sleep(0.01)
     assert 0.0 <= start < clock.now()
+
+
+async def test_real_clock_workstation_time_is_unix_time() -> None:
+    clock = RealClock()
+    before = time.time()
+    first = clock.workstation_time()
+    after = time.time()
+    assert before - 0.01 <= first <= after + 0.01
+    assert before - 0.01 <= clock.epoch <= after + 0.01
+    await asyncio.sleep(0.05)
+    later = clock.workstation_time()
+    assert later - first >= 0.04
+    assert abs(later - time.time()) < 0.01
+
+
+async def test_virtual_clock_workstation_time_is_its_epoch_plus_virtual_seconds() -> None:
+    assert VirtualClock().epoch == 0.0
+    clock = VirtualClock(epoch=1_800_000_000.0)
+    await clock.advance(2.5)
+    assert clock.now() == 2.5
+    assert clock.workstation_time() == 1_800_000_002.5

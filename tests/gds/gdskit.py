@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from fprimepy import VirtualClock
+from fprimepy import Clock, VirtualClock
 from fprimepy.topology import Deployment, load_topology
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -33,7 +33,7 @@ patterns:
 """
 
 
-def ref_deployment(tmp_path: Path, clock: VirtualClock | None = None, **extra: Any) -> Deployment:
+def ref_deployment(tmp_path: Path, clock: Clock | None = None, **extra: Any) -> Deployment:
     overrides = {"prmDb": {"path": str(tmp_path / "params.dat")}, **extra}
     return Deployment(load_topology(REF), clock=clock or VirtualClock(), overrides=overrides)
 

@@ -252,12 +252,103 @@ def test_the_console_attached_to_a_serving_deployment_runs_a_sequence(tmp_path: 
     ]
 
 
+@pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux is not installed")
+def test_the_console_attached_without_a_dictionary_file_uses_the_servers(tmp_path: Path) -> None:
+    """``fprimepy gds --connect`` of a generated mission, with no dictionary file anywhere."""
+    import socket
+
+    env = {k: v for k, v in os.environ.items() if k != "FPRIMEPY_DICTIONARY"}
+    env["PYTHONPATH"] = str(ROOT)
+    rescap = ROOT / "specs" / "rescap" / "rescap.yaml"
+    generate = [sys.executable, "-m", "fprimepy.cli", "generate", str(rescap), "-d", "dep"]
+    done = subprocess.run(
+        [*generate, "--autostart", "1"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stderr
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    serve = ["--serve", f"127.0.0.1:{port}", "--quiet", "--duration", "120"]
+    server = subprocess.Popen(
+        [sys.executable, "-m", "fprimepy.cli", "run", "dep/topology.yaml", *serve],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    client = tmp_path / "client"  # the console runs where no dictionary is
+    client.mkdir()
+    socket_name = f"fprimepy-test-{os.getpid()}-nodict"
+    tmux = ["tmux", "-L", socket_name]
+    try:
+        assert server.stdout is not None
+        assert f"serving on 127.0.0.1:{port}" in server.stdout.readline()
+        command = (
+            f"cd {client} && env -u FPRIMEPY_DICTIONARY PYTHONPATH={ROOT} {sys.executable} "
+            f"-m fprimepy.cli gds --connect 127.0.0.1:{port} --log-dir {client / 'run'} "
+            f"2> {tmp_path / 'stderr.txt'}"
+        )
+        subprocess.run(
+            [*tmux, "new-session", "-d", "-s", "gds", "-x", "140", "-y", "40", command],
+            check=True,
+            timeout=10,
+        )
+
+        def capture() -> str:
+            return subprocess.run(
+                [*tmux, "capture-pane", "-p", "-t", "gds"],
+                capture_output=True,
+                text=True,
+                timeout=10,
+            ).stdout
+
+        def keys(*k: str) -> None:
+            subprocess.run([*tmux, "send-keys", "-t", "gds", *k], check=True, timeout=10)
+
+        _wait_for(capture, r"rateGroup1\.RgCycles\s+\d+")
+        keys("cmdDisp.CMD_NO_OP", "Enter")
+        screen = _wait_for(capture, r"cmdDisp\.CMD_NO_OP: OK")
+        assert "cmdDisp.NoOpReceived: Received a NO-OP command" in screen
+        keys("envManager.SET_ENV ground_c", "Tab")  # enum values from the server's dictionary
+        _wait_for(capture, r"cmd> envManager\.SET_ENV ground_casualty")
+        keys(" true", "Enter")
+        _wait_for(capture, r"envManager\.SET_ENV: OK")
+        keys("C-u", "quit", "Enter")
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            alive = subprocess.run(
+                [*tmux, "has-session", "-t", "gds"], capture_output=True, timeout=10
+            )
+            if alive.returncode != 0:
+                break
+            time.sleep(0.1)
+        assert alive.returncode != 0, "the console did not quit"
+    finally:
+        subprocess.run([*tmux, "kill-server"], capture_output=True, timeout=10)
+        server.terminate()
+        server.wait(timeout=10)
+        if server.stdout is not None:
+            server.stdout.close()
+    assert (tmp_path / "stderr.txt").read_text() == ""
+    commands = (client / "run" / "commands.jsonl").read_text().splitlines()
+    assert [(json.loads(c)["command"], json.loads(c)["response"]) for c in commands] == [
+        ("cmdDisp.CMD_NO_OP", "OK"),
+        ("envManager.SET_ENV", "OK"),
+    ]
+    assert sorted(p.name for p in client.iterdir()) == ["run"]  # no dictionary file was written
+
+
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
         (["gds"], "give a TOPOLOGY to run here, or --connect HOST:PORT"),
         (["gds", str(REF), "--connect", "127.0.0.1:5000"], "not both"),
-        (["gds", "--connect", "127.0.0.1:5000"], "--connect needs the deployment's dictionary"),
     ],
 )
 def test_gds_cli_refuses_bad_options_and_writes_nothing(
@@ -273,6 +364,26 @@ def test_gds_cli_refuses_bad_options_and_writes_nothing(
 
     assert main(argv) == 2
     assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_gds_connect_to_a_peer_without_the_dictionary_exits_two_and_writes_nothing(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import socket
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("FPRIMEPY_DICTIONARY", raising=False)
+    from fprimepy.cli import main
+
+    with socket.create_server(("127.0.0.1", 0)) as peer:  # accepts (backlog), never answers
+        where = f"127.0.0.1:{peer.getsockname()[1]}"
+        started = time.monotonic()
+        assert main(["gds", "--connect", where]) == 2
+        assert time.monotonic() - started < 15
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {where} sent no dictionary within 5 s")
+    assert "--dictionary FILE" in err and err.count("\n") == 1
     assert list(tmp_path.iterdir()) == []
 
 

@@ -34,11 +34,14 @@ def test_json_has_fpp_to_dict_shape_with_framework_types(ref_dict: Dictionary) -
     settings = next(c for c in data["commands"] if c["name"] == "signalGen.SignalGen_Settings")
     assert settings["formalParams"][2] == {
         "name": "type",
-        "type": {"name": "Ref.SignalType", "kind": "qualifiedIdentifier"},
+        "type": {"name": "components.demo.SignalType", "kind": "qualifiedIdentifier"},
         "ref": False,
     }
     types = {t["qualifiedName"]: t for t in data["typeDefinitions"]}
-    assert types["Ref.SignalType"]["enumeratedConstants"][1] == {"name": "SQUARE", "value": 1}
+    assert types["components.demo.SignalType"]["enumeratedConstants"][1] == {
+        "name": "SQUARE",
+        "value": 1,
+    }
     assert types["FwPacketDescriptorType"]["underlyingType"]["name"] == "U16"
     assert types["ComCfg.Apid"]["enumeratedConstants"][2] == {"name": "FW_PACKET_LOG", "value": 2}
     string_arg = next(c for c in data["commands"] if c["name"] == "cmdDisp.CMD_NO_OP_STRING")

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from fprimepy import CmdResponse, EventRecord, TlmRecord
+from fprimepy import CmdResponse, EventRecord, TlmRecord, VirtualClock
 from fprimepy.cli import main
 from fprimepy.gds.framing import CcsdsFraming
 from fprimepy.gds.ground import RemoteGround
@@ -51,6 +51,37 @@ async def test_command_over_the_link_answers_with_its_events_and_telemetry(tmp_p
     assert "cmdDisp.NoOpStringReceived: Received a NO-OP string=hello world" in texts
     assert [t.value for t in tlm if t.qualified_name == "counter.Count"] == [42]
     assert link.stats.commands == 3 and link.stats.bad_packets == 0
+
+
+async def test_events_of_one_virtual_instant_go_down_with_rising_time_tags(tmp_path: Path) -> None:
+    """fprime-cli events (following) shows only the first of several equal time tags."""
+    clock = VirtualClock()
+    dep = ref_deployment(tmp_path, clock)
+    link = GroundLink(dep)
+    events: list[EventRecord] = []
+    async with dep.running():
+        await clock.advance(3.0)
+        await link.serve("127.0.0.1", 0)
+        ground = RemoteGround(link.dictionary)
+        ground.on_event(events.append)
+        await ground.connect("127.0.0.1", link.port)
+        await link.wait_connected(within=5)
+        assert await ground.command("counter.Counter_Set", ["42"]) is CmdResponse.OK
+        assert await ground.command("cmdDisp.CMD_NO_OP") is CmdResponse.OK
+        await ground.close()
+        await link.close()
+    names = [e.name for e in events]
+    assert names == [
+        "OpCodeDispatched",
+        "CountSet",
+        "OpCodeCompleted",
+        "OpCodeDispatched",
+        "NoOpReceived",
+        "OpCodeCompleted",
+    ]
+    micros = [e.time.seconds * 1_000_000 + e.time.useconds for e in events]
+    start = 3_000_000  # all six happened at virtual second 3
+    assert micros == [start + k for k in range(6)]
 
 
 async def test_unknown_opcode_and_garbage_on_the_uplink(tmp_path: Path) -> None:

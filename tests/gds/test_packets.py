@@ -9,6 +9,7 @@ from fprimepy.gds.packets import (
     CommandPacket,
     EventPacket,
     PacketError,
+    RisingTimeTags,
     TelemetryPacket,
     decode_packet,
     encode_command,
@@ -48,3 +49,21 @@ def test_unhandled_or_short_packets_are_errors() -> None:
         decode_packet(b"\x00")
     with pytest.raises(PacketError, match="time tag truncated"):
         decode_packet(b"\x00\x02\x00\x00\x00\x01\x00")
+
+
+def test_repeated_time_tags_go_out_a_microsecond_apart_and_later_ones_unchanged() -> None:
+    rising = RisingTimeTags()
+    t = Time(1_800_000_000, 999_999)
+    assert [rising(x) for x in (t, t, t)] == [
+        t,
+        Time(1_800_000_001, 0),
+        Time(1_800_000_001, 1),
+    ]
+    assert rising(Time(1_800_000_001, 0)) == Time(1_800_000_001, 2)  # inside the borrowed run
+    later = Time(1_800_000_005, 0)
+    assert rising(later) is later
+    earlier = Time(1_800_000_004, 0)  # out of order: fprime-gds sorts it in, it is not moved
+    assert rising(earlier) is earlier
+    assert rising(later) == Time(1_800_000_005, 1)
+    other_base = Time(1_800_000_005, 0, base=1)
+    assert rising(other_base) is other_base

@@ -34,6 +34,22 @@ async def test_cs_run_runs_the_file_at_its_times(tmp_path: Path) -> None:
     assert dep["tlmStore"].value("cmdSeq.CS_CommandsExecuted") == 2  # type: ignore[attr-defined]
 
 
+async def test_cs_run_runs_an_absolute_utc_time_when_the_time_tags_reach_it(tmp_path: Path) -> None:
+    plan = tmp_path / "plan.seq"
+    plan.write_text("2026-12-17T05:00:02Z counter.Counter_Set 9\n")
+    start = 1_797_483_600.0  # 2026-12-17T05:00:00Z
+    clock = VirtualClock(epoch=start)
+    dep = Deployment(load_topology(sequencer_topology(tmp_path)), clock=clock)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        assert await dep.command("cmdSeq.CS_RUN", [str(plan)]) is CmdResponse.OK
+        await clock.advance(1.99)
+        assert not any(e.name == "CountSet" for e in seen)
+        await clock.advance(0.02)
+        assert [float(e.time) for e in seen if e.name == "CountSet"] == [start + 2.0]
+
+
 async def test_cs_run_refuses_a_bad_file_with_its_line_and_sends_nothing(tmp_path: Path) -> None:
     plan = tmp_path / "bad.seq"
     plan.write_text("R0 cmdDisp.CMD_NO_OP\nR0 counter.Counter_Sett 1\n")

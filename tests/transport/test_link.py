@@ -215,3 +215,25 @@ async def test_parameters_come_from_the_remote_database_or_default_while_it_is_a
         async with services("b") as (b, _):
             assert (b["counter"].STEP.value, b["counter"].STEP.valid) == (5, ParamValid.VALID)
             assert event_texts(b, "PARAM_DEFAULTS") == []
+
+
+async def test_a_node_stamps_its_events_on_the_time_nodes_clock_before_and_after_they_meet(
+    services: Runner,
+) -> None:
+    async with services("b", wait=False) as (b, link):
+        [alone] = [r for r in b.unlogged if r.name == "PARAM_DEFAULTS"]
+        # before node a (the time source) is there: workstation time, not seconds since b started
+        assert abs(float(alone.time) - time.time()) < 5.0
+        assert link.time_node == "a"
+        assert link.clock_note() == (
+            "times: UTC on node a's clock (its time source): this node stamps its events with "
+            "its own clock plus the offset measured from a"
+        )
+        async with services("a", wait=False) as (a, ground):
+            assert await link.wait_for_peers(5.0) and await link.wait_for_time(5.0)
+            on_a = a["timeSource"].input_callable("timeGetPort")()
+            assert abs(float(b["counter"].time()) - float(on_a)) < 0.5
+            assert ground.clock_note() == (
+                "times: UTC on node a's clock (its time source); every node stamps its events "
+                "on this clock"
+            )

@@ -138,6 +138,85 @@ def test_mission_across_three_processes_behaves_as_in_one_process(team: Path) ->
     assert "[rescap] node ground is present" in ground.output  # rescap's own event, forwarded
 
 
+FAST = """\
+# the demo's scenario (specs/rescap-rescar/scenario.yaml), quicker: a short take-off, fast vehicles
+duration: 300
+robots:
+  ResCap:
+    vehicle: quadrotor
+    speed: 120
+    altitude: 10
+    climb_rate: 20
+    avoid: [nofly]
+    actions: {attack: {do: descend, altitude: 5}, attack_over: climb, take_photo: photo}
+  ResCar:
+    vehicle: ground
+    speed: 120
+    stay_time: 1
+    actions: {any_region: {do: fetch, work_time: 0.5}}
+timeline:
+  - {at: 3, set: {ground_casualty: true}}
+"""
+ISO = re.compile(r"^(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d+)Z$")
+
+
+def test_the_simulated_team_plays_the_demo_story_on_three_nodes(tmp_path: Path) -> None:
+    """``generate --nodes`` then ``run --node ground|rescap|rescar``: with the built-in simulator on
+    each robot's node and the scenario played by the ground node, ResCar drives to ResCap's region
+    and back, and ResCap patrols again; the ground node's log shows it all on one clock."""
+    from datetime import UTC, datetime
+
+    from fprimepy.cli import main
+
+    began = time.time()
+    deadline = time.monotonic() + 55.0
+    (tmp_path / "fast.yaml").write_text(FAST, encoding="utf-8")
+    team = tmp_path / "team"
+    spec = Path(__file__).resolve().parents[2] / "specs" / "rescap-rescar" / "team.yaml"
+    argv = ["generate", str(spec), "-d", str(team), "--nodes", "--autostart", "0.5"]
+    assert main([*argv, "--scenario", str(tmp_path / "fast.yaml"), "--no-verify"]) == 0
+    ports = {n: free_port() for n in ("ground", "rescap", "rescar")}
+    with processes() as started:
+        nodes = {}
+        for name in ("ground", "rescap", "rescar"):
+            args = ["run", "distributed.yaml", "--node", name]
+            args += ["--zenoh-listen", f"127.0.0.1:{ports[name]}"]
+            for other in ports:
+                if other != name:
+                    args += ["--zenoh-connect", f"127.0.0.1:{ports[other]}"]
+            nodes[name] = NodeProcess([*args] if name == "ground" else [*args, "--quiet"], team)
+            started.append(nodes[name])
+        ground = nodes["ground"]
+
+        def within() -> float:
+            return max(0.1, deadline - time.monotonic())
+
+        ground.wait_for("[ResCap] Environment Sensor Updates: ground_casualty = 1", within())
+        ground.wait_for("[ResCar] Environment Sensor Updates: find_casualty = 1", within())
+        ground.wait_for("[ResCar] any_region: arrived at p", within())
+        ground.wait_for("[ResCar] any_region: back at p1.", within())
+        released = "[ResCap] Environment Sensor Updates: ground_casualty = 0"
+        ground.wait_for(released, within())
+        index = next(i for i, line in enumerate(ground.lines) if released in line)
+        moves = sum("resCapMove.MOVEFINISHED" in line for line in ground.lines[: index + 1])
+        ground.wait_for("resCapMove.MOVEFINISHED", within(), times=moves + 1)  # patrols again
+        codes = {name: node.stop() for name, node in nodes.items()}
+    assert codes == {"ground": 0, "rescap": 0, "rescar": 0}, ground.output
+    assert "simulator: ResCar in the built-in simulator" in nodes["rescar"].output
+    assert "simulator: ResCap in the built-in simulator" in nodes["rescap"].output
+    assert "times: UTC on node ground's clock" in ground.output
+    assert "template action" not in ground.output
+    # one clock: every event of every node is stamped with node ground's clock, now
+    stamps = [line.split(" ", 1)[0] for line in ground.lines if LINE.match(line)]
+    assert any("rescarTransport.PEER_UP" in line for line in ground.lines)
+    for stamp in stamps:
+        m = ISO.match(stamp)
+        assert m is not None, f"{stamp!r} is not on node ground's clock:\n{ground.output}"
+        when = datetime.fromisoformat(m.group(1)).replace(tzinfo=UTC).timestamp()
+        assert began - 5 < when < time.time() + 5, stamp
+    assert (team / "photos").is_dir()  # ResCap's photo of the casualty, taken on its node
+
+
 def test_a_robot_killed_and_restarted_rejoins_the_mission(team: Path) -> None:
     with processes() as started:
         nodes, ports = start_nodes(team, started)
