@@ -3,7 +3,8 @@
 Write ``U32``, ``F32``, ``String[40]`` ... in port, command, event, telemetry and parameter signatures.
 Each is an ``Annotated`` alias: pydantic validates its range, :func:`fw_type_of` tells the F Prime
 type name, and :func:`serialize` / :func:`deserialize` write and read F Prime's wire format
-(big-endian; strings as a U16 length then UTF-8 bytes; enums as I32, bool as one byte).
+(big-endian; strings as a U16 length then UTF-8 bytes; enums as I32, bool as one byte: 0xFF true,
+0x00 false, as F Prime's ``FW_SERIALIZE_TRUE_VALUE`` / ``FW_SERIALIZE_FALSE_VALUE``).
 
 Plain ``int`` is ``I64``, ``float`` is ``F64``, ``str`` is ``string size 80``, an ``enum.IntEnum``
 subclass is an F Prime enum.
@@ -109,12 +110,17 @@ def base_type(annotation: Any) -> Any:
     return annotation
 
 
+BOOL_TRUE, BOOL_FALSE = b"\xff", b"\x00"
+
+
 def serialize(annotation: Any, value: Any) -> bytes:
     """``value`` in F Prime's big-endian wire format for the type ``annotation``."""
     t = fw_type_of(annotation)
     if t.is_string:
         data = str(value).encode("utf-8")[: t.size or None]
         return struct.pack(">H", len(data)) + data
+    if t.name == "bool":  # F Prime: FW_SERIALIZE_TRUE_VALUE 0xFF, FW_SERIALIZE_FALSE_VALUE 0x00
+        return BOOL_TRUE if value else BOOL_FALSE
     return struct.pack(t.fmt, int(value) if t.fmt == ">i" else value)
 
 
@@ -132,9 +138,13 @@ def deserialize(annotation: Any, data: bytes, offset: int = 0) -> tuple[Any, int
             if start + length > len(data):
                 raise ValueError(f"string of {length} bytes runs past the end of the buffer")
             return data[start : start + length].decode("utf-8"), start + length
-        (value,) = struct.unpack_from(t.fmt, data, offset)
+        (value,) = struct.unpack_from(t.fmt if t.name != "bool" else ">B", data, offset)
     except struct.error as exc:
         raise ValueError(f"buffer too short for {t.name} at byte {offset}") from exc
+    if t.name == "bool":
+        if value not in (0x00, 0xFF):
+            raise ValueError(f"bool at byte {offset} is {value:#04x}, neither 0xff (true) nor 0x00")
+        return value == 0xFF, offset + 1
     py = base_type(annotation)
     if isinstance(py, type) and issubclass(py, enum.IntEnum):
         value = py(value)

@@ -14,6 +14,7 @@ A :class:`RemoteGround` made without a dictionary asks the server for it right a
 from __future__ import annotations
 
 import asyncio
+import collections
 import contextlib
 import random
 import time
@@ -145,8 +146,18 @@ class RemoteGround:
     Without a ``dictionary``, :meth:`connect` gets the server's.
     """
 
-    def __init__(self, dictionary: Dictionary | None = None, *, framing: str = "fprime") -> None:
+    #: packets held while the dictionary is on its way or the client is not listening yet
+    MAX_BACKLOG = 100_000
+
+    def __init__(
+        self, dictionary: Dictionary | None = None, *, framing: str = "fprime", hold: bool = False
+    ) -> None:
         self._dictionary = dictionary
+        # what arrives before the dictionary (or, with ``hold``, before :meth:`release`) waits
+        self._backlog: collections.deque[bytes] = collections.deque()
+        self._holding = True
+        self._hold = hold
+        self.dropped = 0
         self._receiver: DictionaryReceiver | None = None
         self._dictionary_ready: asyncio.Future[Dictionary] | None = None
         self.framing_name = framing
@@ -195,6 +206,18 @@ class RemoteGround:
             except BaseException:
                 await self.close()
                 raise
+        if not self._hold:
+            self.release()
+
+    def release(self) -> None:
+        """Start delivering packets to the listeners, those held since connecting first.
+
+        A ``RemoteGround(hold=True)`` holds them until this is called, so listeners registered
+        after :meth:`connect` still see the run from its first event.
+        """
+        self._holding = False
+        while self._backlog:
+            self._dispatch(self._backlog.popleft())
 
     async def _fetch_dictionary(self, where: str, within: float) -> None:
         assert self._stream is not None
@@ -240,9 +263,17 @@ class RemoteGround:
         if is_dictionary_packet(packet):
             self._receive_dictionary(packet)
             return
-        dictionary = self._dictionary
-        if dictionary is None:
-            return  # before the dictionary arrives nothing can be decoded (nor anyone listens)
+        if self._dictionary is None or self._holding:
+            # nothing can be decoded before the dictionary, nor should it be before listeners
+            if len(self._backlog) < self.MAX_BACKLOG:
+                self._backlog.append(packet)
+            else:
+                self.dropped += 1
+            return
+        self._dispatch(packet)
+
+    def _dispatch(self, packet: bytes) -> None:
+        dictionary = self.dictionary
         try:
             decoded = decode_packet(packet)
             if isinstance(decoded, EventPacket):

@@ -240,6 +240,17 @@ class GroundLink:
                 self._connected.clear()
             await stream.close()
 
+    async def _peer_or_stop(self) -> None:
+        """Wait for a peer or for the deployment's stop request."""
+        peer = asyncio.ensure_future(self._connected.wait())
+        stop = asyncio.ensure_future(self.deployment.until_stopped())
+        try:
+            await asyncio.wait((peer, stop), return_when=asyncio.FIRST_COMPLETED)
+        finally:
+            for f in (peer, stop):
+                f.cancel()
+            await asyncio.gather(peer, stop, return_exceptions=True)
+
     async def wait_connected(self, within: float = 10.0) -> None:
         """Return once a peer is connected.
 
@@ -276,7 +287,10 @@ class GroundLink:
         """Listen for ground clients; returns the started server (its port if ``port`` was 0)."""
 
         async def session(reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
-            await self._session(reader, writer)
+            # the server cancels its client tasks when it closes; a client task that ends
+            # cancelled makes asyncio's stream callback (Python 3.11) print a traceback
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._session(reader, writer)
 
         self._server = await asyncio.start_server(session, host, port)
         return self._server
@@ -305,8 +319,14 @@ class GroundLink:
         host: str,
         port: int,
         on_ready: Callable[[GroundLink], None] | None = None,
+        wait_for_peer: bool = False,
     ) -> T:
-        """Run ``body`` (typically ``deployment.run()``) with the link connecting or serving."""
+        """Run ``body`` (typically ``deployment.run()``) with the link connecting or serving.
+
+        ``wait_for_peer`` holds ``body`` until a peer is connected (the connection is made, or a
+        first client came) or the deployment is asked to stop: a virtual-time deployment has no
+        wall-clock moment to keep, and would otherwise run its course before anyone listens.
+        """
         task: asyncio.Task[None] | None = None
         if mode == "serve":
             try:
@@ -321,6 +341,8 @@ class GroundLink:
         if on_ready is not None:
             on_ready(self)
         try:
+            if wait_for_peer:
+                await self._peer_or_stop()  # stopped first: the body starts and stops at once
             return await body
         finally:
             if task is not None:

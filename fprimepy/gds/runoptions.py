@@ -2,6 +2,8 @@
 fprime-gds, which listens), ``-a/--address`` and ``-p/--port`` (how ``fprime-gds --app`` launches an
 application: ``<app> -p PORT -a ADDRESS``), ``--serve HOST:PORT`` (a server for ``fprimepy gds
 --connect`` and ``fprimepy cmd``, which get the dictionary from it) and ``--framing fprime|ccsds``.
+With ``--virtual-time`` the deployment starts once the link is up (connected, or a first client
+came), so that the ground sees the run from its first event.
 
 fprime-gds launches an ``--app`` as ``<app> -p PORT -a ADDRESS`` (with ``-d DEPLOYMENT_DIR`` when
 not inside an F Prime project), so a two-line wrapper script makes a fprimepy deployment its app::
@@ -89,17 +91,25 @@ async def run_with_ground(
         console.print(f"[dim]{message}[/dim]")
 
     link = GroundLink(deployment, framing=args.framing, note=note)
+    # a virtual clock has no wall-clock moment to keep: start once someone listens
+    wait = bool(getattr(args, "virtual_time", False))
     if target is not None:
         host, port = target
         console.print(
-            f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)[/dim]"
+            f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)"
+            + (", starting once connected (virtual time)" if wait else "")
+            + "[/dim]"
         )
-        return await link.run_with(body, mode="connect", host=host, port=port)
+        return await link.run_with(body, mode="connect", host=host, port=port, wait_for_peer=wait)
     host, port = parse_address(args.serve, option="--serve", listen=True)
 
     def ready(lk: GroundLink) -> None:
         console.print(
-            f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)[/dim]"
+            f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)"
+            + (", starting when the first client connects (virtual time)" if wait else "")
+            + "[/dim]"
         )
 
-    return await link.run_with(body, mode="serve", host=host, port=port, on_ready=ready)
+    return await link.run_with(
+        body, mode="serve", host=host, port=port, on_ready=ready, wait_for_peer=wait
+    )

@@ -64,13 +64,14 @@ async def open_ground(
     if connect is not None:
         host, port = parse_address(connect, option="--connect")
         given = dictionary if isinstance(dictionary, Dictionary) else remote_dictionary(dictionary)
-        remote = RemoteGround(given)
+        remote = RemoteGround(given, hold=True)
         try:
             await remote.connect(host, port)
         except ConnectionError as exc:
             raise RuntimeFault(str(exc)) from None
         if prepare is not None:
             prepare(remote)
+        remote.release()  # what came while connecting reaches the listeners prepare() added
         try:
             yield remote
         finally:

@@ -112,6 +112,15 @@ def test_cmd_connect_gets_the_dictionary_from_the_server(
     assert main(["cmd", "--connect", served, "envManager.SET_ENV", "ground_casualty", "true"]) == 0
 
 
+def test_cmd_connect_sets_the_sensor_whose_enum_value_is_zero_by_name(
+    served: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The README's ``fprimepy cmd --connect 127.0.0.1:PORT envManager.SET_ENV enemy true``:
+    ``EnvSensor.enemy`` is 0, and the dictionary comes from the server."""
+    assert main(["cmd", "--connect", served, "envManager.SET_ENV", "enemy", "true"]) == 0
+    assert "envManager.SET_ENV: OK" in capsys.readouterr().out
+
+
 def test_cmd_connect_checks_the_command_against_the_servers_dictionary(
     served: str, capsys: pytest.CaptureFixture[str]
 ) -> None:

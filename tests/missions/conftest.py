@@ -15,17 +15,11 @@ from pathlib import Path
 import pytest
 
 from fprimepy.cli import main
+from tests.shared import shared_folder
 
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 DATA = Path(__file__).resolve().parent / "data"
-
-
-def shared_folder() -> Path | None:
-    """``../shared`` beside the checkout, or ``$FPRIMEPY_SHARED``; ``None`` when absent."""
-    given = os.environ.get("FPRIMEPY_SHARED")
-    folder = Path(given) if given else ROOT.parent / "shared"
-    return folder if folder.is_dir() else None
 
 
 @dataclass(frozen=True)
@@ -77,7 +71,8 @@ def need_spec(mission: Mission) -> None:
 
 @pytest.fixture(scope="session")
 def generated(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Path]:
-    """``generated(name)``: the deployment folder of a mission, generated on first use."""
+    """``generated(name)``: the deployment folder of a mission, generated on first use with
+    ``--nodes`` (``distributed.yaml``: the built-in simulator, the scenario played by the ground)."""
     made: dict[str, Path] = {}
 
     def get(name: str) -> Path:
@@ -86,6 +81,7 @@ def generated(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Path]
             need_spec(mission)
             folder = tmp_path_factory.mktemp(name) / "dep"
             args = ["generate", str(mission.spec), "-d", str(folder), "--autostart", "1"]
+            args += ["--nodes", "--scenario", str(mission.scenario)]
             if mission.title:
                 args += ["--title", mission.title]
             assert main(args) == 0, f"fprimepy generate {mission.spec} failed"

@@ -47,7 +47,7 @@ def test_the_console_accepts_the_zero_member_it_completes(dictionary: Dictionary
     assert parsed is not None, console.status
     definition, values = parsed
     assert values == [0, True]
-    assert encode_args(definition, values) == b"\x00\x00\x00\x00\x01"
+    assert encode_args(definition, values) == b"\x00\x00\x00\x00\xff"  # F Prime: true is 0xFF
 
 
 def test_a_sequence_with_the_zero_member_checks(dictionary: Dictionary) -> None:
