@@ -4,7 +4,25 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo ref test bench clean
+.PHONY: demo ref test bench clean fprime-venv
+
+# F Prime's own tools (fprime-tools 3.5.0, FPP 2.2.0: the framework's requirements.txt) in a venv
+# of their own, for the C++ build tests; without the framework the tests skip (CI: fail).
+FPRIME_ROOT  ?= ../shared/fprime
+FPRIME_VENV  := .venv-fprime
+FPRIME_STAMP := $(FPRIME_VENV)/.installed
+
+$(FPRIME_STAMP):
+	@if [ -f $(FPRIME_ROOT)/requirements.txt ]; then \
+	  $(PYTHON) -m venv $(FPRIME_VENV) && \
+	  $(FPRIME_VENV)/bin/pip install --quiet --upgrade pip && \
+	  $(FPRIME_VENV)/bin/pip install --quiet -r $(FPRIME_ROOT)/requirements.txt && \
+	  touch $(FPRIME_STAMP); \
+	else \
+	  echo "no F Prime at $(FPRIME_ROOT) (set FPRIME_ROOT): the C++ build tests will skip"; \
+	fi
+
+fprime-venv: $(FPRIME_STAMP)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,7 +36,7 @@ demo: $(STAMP)
 ref: $(STAMP)
 	$(BIN)/fprimepy run topologies/ref.yaml --duration 5
 
-test: $(STAMP)
+test: $(STAMP) fprime-venv
 	$(BIN)/ruff check fprimepy components tests tools
 	$(BIN)/ruff format --check fprimepy components tests tools
 	$(BIN)/mypy
@@ -28,4 +46,4 @@ bench: $(STAMP)
 	for b in tools/bench/*.py; do $(BIN)/python $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) $(FPRIME_VENV) build *.egg-info

@@ -46,8 +46,9 @@ from fprimepy.core import (
 )
 from fprimepy.errors import FprimepyError, InputError, Location, RuntimeFault
 from fprimepy.topology import Deployment, Topology, load_topology
+from fprimepy.version import VERSION
 
-__version__ = "0.1.0"
+__version__ = VERSION
 
 __all__ = (
     "F32",

@@ -32,8 +32,8 @@ from fprimepy import (
 )
 from fprimepy.core.fw import Cmd, CmdResponsePort
 from fprimepy.errors import InputError
-from fprimepy.gds.dictionary import CommandDef, Dictionary
-from fprimepy.gds.sequence import Sequence, Step, load_sequence, run_sequence
+from fprimepy.topology.dictionary import CommandDef, Dictionary
+from fprimepy.topology.sequence import Sequence, Step, load_sequence, run_sequence
 
 __all__ = ("CmdSequencer",)
 

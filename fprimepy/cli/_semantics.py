@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+
+from fprimepy.logic.types import Semantics
 
 __all__ = ("semantics_for",)
-
-Semantics = Literal["standard", "robotics"]
 
 
 def semantics_for(given: Semantics | None, spec: str | Path | None) -> Semantics:

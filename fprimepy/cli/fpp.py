@@ -1,4 +1,5 @@
-"""``fprimepy fpp export TOPOLOGY -o DIR``: the deployment as FPP files (and its JSON dictionary)."""
+"""``fprimepy fpp export TOPOLOGY -o DIR``: the deployment as FPP files (and its JSON dictionary);
+``fprimepy fpp project TOPOLOGY -o DIR --fprime-root PATH``: as an F Prime C++ project."""
 
 from __future__ import annotations
 
@@ -33,6 +34,46 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "runtime's explicit pattern connections",
     )
     e.set_defaults(func=_export)
+    pr = verbs.add_parser(
+        "project",
+        help="write an F Prime C++ project (FPP, C++, CMake) that builds against F Prime",
+        description="Write the topology as an F Prime project: F Prime's own services, the "
+        "mission components in C++, skeletons for the others; then `fprime-util generate && "
+        "fprime-util build` in its deployment folder.",
+    )
+    pr.add_argument("topology", help="topology YAML file")
+    pr.add_argument("-o", "--output", required=True, metavar="DIR", help="project folder to write")
+    pr.add_argument(
+        "--fprime-root", required=True, metavar="PATH", help="the F Prime framework (v3.5) to use"
+    )
+    pr.set_defaults(func=_project)
+
+
+def _project(args: argparse.Namespace) -> int:
+    import time
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from fprimepy.fpp.project import fprime_project, write_project
+    from fprimepy.topology import load_topology
+
+    out = Console(highlight=False, soft_wrap=True)
+    began = time.monotonic()
+    folder = Path(args.output)
+    project = fprime_project(load_topology(args.topology), Path(args.fprime_root), folder)
+    written, kept = write_project(project, folder)
+    out.print(
+        f"wrote {folder}: {written} files ({kept} user files kept), "
+        f"{len(project.generated)} generated components, {len(project.skeletons)} skeletons "
+        f"in {time.monotonic() - began:.1f} s",
+        markup=False,
+    )
+    out.print(
+        f"build it: cd {folder / project.deployment} && fprime-util generate && fprime-util build",
+        markup=False,
+    )
+    return 0
 
 
 def _export(args: argparse.Namespace) -> int:

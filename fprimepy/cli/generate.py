@@ -11,6 +11,10 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from fprimepy.codegen.manifest import MissionEntry
 
 __all__ = ("register",)
 
@@ -108,6 +112,7 @@ def _generate(args: argparse.Namespace) -> int:
                     autostart=args.autostart,
                     verify=not args.no_verify,
                     log=console.print,
+                    before_write=_scenario_check(scenario, args.mode, folder),
                 )
             ]
     except UnrealizableSpec as exc:
@@ -130,6 +135,34 @@ def _generate(args: argparse.Namespace) -> int:
             log=console.print,
         )
     return 0
+
+
+def _scenario_check(
+    scenario: Path | None, mode: str, folder: Path
+) -> Callable[[MissionEntry, tuple[tuple[str, str], ...]], None] | None:
+    """Refuse, before anything is written, a scenario whose robots or sensors the deployment
+    will not have (the robots of other missions in ``folder`` count in ``append`` mode)."""
+    if scenario is None:
+        return None
+
+    def check(entry: MissionEntry, actions: tuple[tuple[str, str], ...]) -> None:
+        from fprimepy.errors import InputError, Location
+        from fprimepy.sim.runner import RobotInfo, check_scenario, mission_robots
+        from fprimepy.sim.scenario import load_scenario
+
+        loaded = load_scenario(scenario)
+        for title, setup in loaded.robots.items():
+            if title != entry.title and title.casefold() == entry.title.casefold():
+                raise InputError(
+                    f"the scenario's robot is {title!r}, the mission's title {entry.title!r}: "
+                    f"generate with --title {title}",
+                    Location(loaded.source, setup.line),
+                )
+        others = mission_robots(folder) if mode == "append" and folder.is_dir() else []
+        robot = RobotInfo(entry.name, entry.title, tuple(entry.sensors), actions)
+        check_scenario(loaded, [*others, robot])
+
+    return check
 
 
 def _scenario_source(args: argparse.Namespace) -> Path | None:

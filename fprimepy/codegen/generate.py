@@ -34,6 +34,7 @@ from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
 from fprimepy.logic import Automaton
 from fprimepy.logic.serial import formula_to_data
+from fprimepy.logic.types import Semantics
 
 __all__ = (
     "GenerationResult",
@@ -46,7 +47,6 @@ __all__ = (
 )
 
 Mode = Literal["overwrite", "append", "clean"]
-Semantics = Literal["standard", "robotics"]
 
 
 class UnrealizableSpec(InputError):
@@ -206,8 +206,13 @@ def generate(
     autostart: float | None = None,
     verify: bool = True,
     log: Callable[[str], None] = lambda _: None,
+    before_write: Callable[[MissionEntry, tuple[tuple[str, str], ...]], None] | None = None,
 ) -> GenerationResult:
     """Generate (``overwrite`` / ``append``) the deployment of ``spec`` in ``folder``.
+
+    ``before_write(entry, actions)`` sees the mission (its title, sensors, ``(action, kind)`` pairs)
+    before anything is written, and may
+    refuse it by raising :class:`~fprimepy.errors.InputError` (the CLI checks a scenario's robots).
 
     Raises:
         InputError: bad specification, a folder that is not a deployment, a colliding mission name.
@@ -259,6 +264,8 @@ def generate(
         autostart,
         [u for u in manifest.kept_user_code if u not in entry.user],
     )
+    if before_write is not None:
+        before_write(entry, m.actions)
     result = GenerationResult(folder, name, reused_strategy=reused, states=len(aut))
     # --- nothing has been written so far; now write everything
     for old in old_missions:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -47,10 +46,6 @@ class MissionModel:
 
     def action_class(self, action: str) -> str:
         return "".join(p.capitalize() for p in action.split("_")) or action
-
-
-def _py(value: object) -> str:
-    return json.dumps(value)
 
 
 def mission_module(m: MissionModel) -> str:

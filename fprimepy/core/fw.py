@@ -15,6 +15,7 @@ __all__ = (
     "CmdResponsePort",
     "EventRecord",
     "Log",
+    "PacketType",
     "ParamValid",
     "PrmGet",
     "PrmSet",
@@ -25,6 +26,22 @@ __all__ = (
     "Tlm",
     "TlmRecord",
 )
+
+
+class PacketType(enum.IntEnum):
+    """``ComCfg.Apid``: the packet descriptor (``FwPacketDescriptorType``, U16 in F Prime v4)."""
+
+    FW_PACKET_COMMAND = 0
+    FW_PACKET_TELEM = 1
+    FW_PACKET_LOG = 2
+    FW_PACKET_FILE = 3
+    FW_PACKET_PACKETIZED_TLM = 4
+    FW_PACKET_DP = 5
+    FW_PACKET_IDLE = 6
+    FW_PACKET_PARAM = 7
+    FW_PACKET_HAND = 0xFE
+    FW_PACKET_UNKNOWN = 0xFF
+    SPP_IDLE_PACKET = 0x7FF
 
 
 class CmdResponse(enum.IntEnum):

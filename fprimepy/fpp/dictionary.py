@@ -22,11 +22,12 @@ from fprimepy.errors import RuntimeFault
 from fprimepy.files import write_atomic
 from fprimepy.fpp.export import FppExport
 from fprimepy.fpp.tools import run_tool
+from fprimepy.version import VERSION
 
 __all__ = ("FRAMEWORK_VERSION", "PROJECT_VERSION", "fpp_dictionary", "write_dictionary")
 
 FRAMEWORK_VERSION = "4.1.0"
-PROJECT_VERSION = "0.1.0"
+PROJECT_VERSION = VERSION
 
 
 def fpp_dictionary(

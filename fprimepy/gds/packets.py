@@ -14,11 +14,10 @@ fprimepy's time tags are ``TB_WORKSTATION_TIME`` (2): Unix seconds (see :mod:`fp
 
 from __future__ import annotations
 
-import enum
 import struct
 from dataclasses import dataclass
 
-from fprimepy.core.fw import Time
+from fprimepy.core.fw import PacketType, Time
 
 __all__ = (
     "TIME_SIZE",
@@ -36,22 +35,6 @@ __all__ = (
     "encode_telemetry",
     "encode_time",
 )
-
-
-class PacketType(enum.IntEnum):
-    """``ComCfg.Apid``: the packet descriptor (``FwPacketDescriptorType``, U16 in F Prime v4)."""
-
-    FW_PACKET_COMMAND = 0
-    FW_PACKET_TELEM = 1
-    FW_PACKET_LOG = 2
-    FW_PACKET_FILE = 3
-    FW_PACKET_PACKETIZED_TLM = 4
-    FW_PACKET_DP = 5
-    FW_PACKET_IDLE = 6
-    FW_PACKET_PARAM = 7
-    FW_PACKET_HAND = 0xFE
-    FW_PACKET_UNKNOWN = 0xFF
-    SPP_IDLE_PACKET = 0x7FF
 
 
 class PacketError(ValueError):

@@ -2,8 +2,9 @@
 fprime-gds, which listens), ``-a/--address`` and ``-p/--port`` (how ``fprime-gds --app`` launches an
 application: ``<app> -p PORT -a ADDRESS``), ``--serve HOST:PORT`` (a server for ``fprimepy gds
 --connect`` and ``fprimepy cmd``, which get the dictionary from it) and ``--framing fprime|ccsds``.
-With ``--virtual-time`` the deployment starts once the link is up (connected, or a first client
-came), so that the ground sees the run from its first event.
+``--wait-ground`` starts the deployment only once the link is up (connected, or a first client
+came): a ``--virtual-time`` run, which has no wall-clock moment to keep, is then seen by the ground
+from its first event instead of running its course before anyone listens.
 
 fprime-gds launches an ``--app`` as ``<app> -p PORT -a ADDRESS`` (with ``-d DEPLOYMENT_DIR`` when
 not inside an F Prime project), so a two-line wrapper script makes a fprimepy deployment its app::
@@ -40,6 +41,12 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
         metavar="HOST:PORT",
         help="accept ground clients (fprimepy gds|cmd|seq run --connect; they get the dictionary "
         "from it)",
+    )
+    g.add_argument(
+        "--wait-ground",
+        action="store_true",
+        help="start the deployment only once the ground link is up (connected, or a first client "
+        "came): with --virtual-time the ground then sees the run from its first event",
     )
     g.add_argument(
         "--framing",
@@ -91,13 +98,12 @@ async def run_with_ground(
         console.print(f"[dim]{message}[/dim]")
 
     link = GroundLink(deployment, framing=args.framing, note=note)
-    # a virtual clock has no wall-clock moment to keep: start once someone listens
-    wait = bool(getattr(args, "virtual_time", False))
+    wait = bool(getattr(args, "wait_ground", False))
     if target is not None:
         host, port = target
         console.print(
             f"[dim]ground link: connecting to {host}:{port} ({args.framing} framing)"
-            + (", starting once connected (virtual time)" if wait else "")
+            + (", starting once connected" if wait else "")
             + "[/dim]"
         )
         return await link.run_with(body, mode="connect", host=host, port=port, wait_for_peer=wait)
@@ -106,7 +112,7 @@ async def run_with_ground(
     def ready(lk: GroundLink) -> None:
         console.print(
             f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)"
-            + (", starting when the first client connects (virtual time)" if wait else "")
+            + (", starting when the first client connects" if wait else "")
             + "[/dim]"
         )
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TypeAlias
+from typing import Literal, TypeAlias
 
-__all__ = ("StateId", "Valuation", "VarName")
+__all__ = ("Semantics", "StateId", "Valuation", "VarName")
 
 VarName: TypeAlias = str
 """A Boolean proposition of the game (a sensor, an action, a custom, or a region bit)."""
@@ -15,3 +15,7 @@ Valuation: TypeAlias = Mapping[VarName, bool]
 
 StateId: TypeAlias = int
 """The number of a state in an explicit strategy automaton."""
+
+Semantics: TypeAlias = Literal["standard", "robotics"]
+"""How a strategy must meet the initial condition: ``standard`` (GR(1)'s, every admissible initial
+input) or ``robotics`` (slugs' ``--sysInitRoboticsSemantics``, LTLMoP's: every full valuation)."""

@@ -8,7 +8,6 @@ they happened, the sensed environment over time, and the photos taken.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -97,10 +96,3 @@ class World:
     def end(self) -> float:
         """The time of the last sample of any vehicle."""
         return max((v.samples[-1].t for v in self.vehicles.values() if v.samples), default=0.0)
-
-    def samples_of(
-        self, names: Iterable[str] | None = None
-    ) -> dict[str, list[tuple[float, float]]]:
-        """Each vehicle's (x, y) trajectory."""
-        chosen = self.vehicles if names is None else {n: self.vehicle(n) for n in names}
-        return {n: [(s.x, s.y) for s in v.samples] for n, v in chosen.items()}

@@ -41,9 +41,6 @@ class CompiledSpec:
     #: the pieces, their encoding, region -> pieces and adjacency, as the lowering used them
     regions: Regions | None = None
 
-    def sentence_at(self, line: int) -> SentenceInfo | None:
-        return next((s for s in self.sentences if s.line == line), None)
-
     def ltl_table(self) -> Table:
         """Each sentence with the conjuncts it became (infix, ``x'`` for the next value)."""
         from fprimepy.spec.json_game import infix

@@ -31,6 +31,8 @@ from typing import Any, Literal
 
 import yaml
 
+from fprimepy.logic.types import Semantics
+
 __all__ = (
     "ACTION_KINDS",
     "GR1_KEYS",
@@ -97,7 +99,7 @@ class Options:
     convexify: bool = True
     fastslow: bool = False
     region_encoding: Literal["binary", "onehot"] = "binary"
-    semantics: Literal["standard", "robotics"] = "standard"
+    semantics: Semantics = "standard"
 
 
 @dataclass(frozen=True)

@@ -40,8 +40,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal, TypeAlias
+from typing import TypeAlias
 
+from fprimepy.logic.types import Semantics
 from fprimepy.synth.backend import Node
 from fprimepy.synth.symbolic import SymbolicGame
 
@@ -59,7 +60,6 @@ __all__ = (
     "winning_set",
 )
 
-Semantics: TypeAlias = Literal["standard", "robotics"]
 
 ProgressHook: TypeAlias = Callable[[str, int, int, int, int], None]
 """Called as ``hook(phase, round, goal, y_step, z_nodes)`` while the fixpoint runs."""

@@ -1,4 +1,5 @@
-"""Topologies: the YAML schema, loading and checks, and the running deployment."""
+"""Topologies: the YAML schema, loading and checks, the running deployment, its dictionary
+(:mod:`~fprimepy.topology.dictionary`) and command sequences (:mod:`~fprimepy.topology.sequence`)."""
 
 from fprimepy.topology.build import Connection, Topology, load_topology
 from fprimepy.topology.deployment import CommandEntry, Deployment, StartError

@@ -18,14 +18,13 @@ from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import partial
-from typing import Literal
 
 import networkx as nx
 
 from fprimepy.errors import InputError
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import Conjunct, GR1Game
-from fprimepy.logic.types import StateId, VarName
+from fprimepy.logic.types import Semantics, StateId, VarName
 from fprimepy.verify.coverage import Missing, admitted, missing_among, missing_valuations
 from fprimepy.verify.evaluator import (
     Evaluator,
@@ -37,7 +36,6 @@ from fprimepy.verify.report import Problem, VerificationReport, format_valuation
 
 __all__ = ("DEFAULT_LIMIT", "Semantics", "verify")
 
-Semantics = Literal["standard", "robotics"]
 DEFAULT_LIMIT = 2**20
 """The most valuations any one enumeration may visit (initial valuations, moves of all states)."""
 _MAX_PER_KIND = 50

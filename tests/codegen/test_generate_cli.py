@@ -40,3 +40,17 @@ def test_clean_of_a_folder_that_is_not_a_deployment_exits_two(
 ) -> None:
     assert main(["generate", "--mode", "clean", "--deployment", str(tmp_path)]) == 2
     assert "is not a fprimepy deployment" in capsys.readouterr().err
+
+
+def test_nodes_with_a_scenario_for_another_robot_name_writes_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The scenario names ``ResCap``; without ``--title`` the mission is ``Rescap``: refused, with
+    the fix, before any file is written."""
+    folder = tmp_path / "dep"
+    spec = Path(__file__).resolve().parents[2] / "specs" / "rescap" / "rescap.yaml"
+    assert main(["generate", str(spec), "-d", str(folder), "--nodes", "--no-verify"]) == 2
+    err = capsys.readouterr().err
+    assert "scenario.yaml:7: the scenario's robot is 'ResCap'" in err
+    assert "generate with --title ResCap" in err
+    assert not folder.exists()

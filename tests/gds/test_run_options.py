@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import asyncio
+import os
 import socket
 from pathlib import Path
 
@@ -67,4 +69,58 @@ def test_a_virtual_run_serving_the_link_stops_cleanly(
     )
     out = capsys.readouterr().out
     assert "ground link: serving on 127.0.0.1:" in out
+    assert "deployment Ref stopped cleanly" in out
+
+
+def test_a_run_waiting_for_its_ground_starts_with_the_first_client_and_stops_on_sigterm(
+    tmp_path: Path,
+) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from fprimepy.gds.ground import RemoteGround
+
+    root = Path(__file__).resolve().parents[2]
+    proc = subprocess.Popen(
+        [
+            *(sys.executable, "-m", "fprimepy.cli", "run", str(REF)),
+            *("--virtual-time", "--wait-ground", "--serve", "127.0.0.1:0"),
+        ],
+        cwd=tmp_path,
+        env={**os.environ, "PYTHONPATH": str(root)},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        assert "starting when the first client connects" in line, line
+        port = int(line.split("127.0.0.1:")[1].split()[0])
+
+        async def first_events() -> list[str]:
+            ground = RemoteGround(hold=True)
+            names: list[str] = []
+            ground.on_event(lambda r: names.append(f"{r.instance}.{r.name}"))
+            await ground.connect("127.0.0.1", port)
+            ground.release()
+            for _ in range(200):
+                if names:
+                    break
+                await asyncio.sleep(0.05)
+            await ground.close()
+            return names
+
+        names = asyncio.run(first_events())
+        assert names[0] == "cmdDisp.OpCodeRegistered"  # the run is seen from its first event
+        time.sleep(0.2)
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(timeout=5)
+    assert proc.returncode == 0, out
     assert "deployment Ref stopped cleanly" in out

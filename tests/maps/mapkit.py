@@ -7,13 +7,14 @@ from pathlib import Path
 from shapely.geometry import Polygon, box
 
 from fprimepy.maps import Region, RegionMap
+from tests.shared import shared_glob, shared_path
 
-CORPUS = Path("/work/shared/corpus/ltlmop")
+CORPUS = shared_path("corpus/ltlmop")
 REPO = Path(__file__).resolve().parents[2]
 SPECS = REPO / "specs"
 
 #: every LTLMoP map in the corpus
-CORPUS_MAPS = sorted(CORPUS.glob("*/*.regions"))
+CORPUS_MAPS = shared_glob("corpus/ltlmop", "*/*.regions")
 
 
 def square_map(*regions: Region, size: float = 10.0) -> RegionMap:

@@ -29,6 +29,7 @@ regions:
 """
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("path", CORPUS_MAPS, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_every_corpus_regions_file_loads_with_a_boundary(path: Path) -> None:
     region_map = load_map(path)
@@ -38,6 +39,7 @@ def test_every_corpus_regions_file_loads_with_a_boundary(path: Path) -> None:
     assert all(r.polygon.is_valid and r.polygon.area > 0 for r in region_map.regions)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_json_rect_uses_position_and_size_with_y_flipped() -> None:
     region_map = load_map(CORPUS / "lineFollower" / "linefollower.regions")
     # "r2": rect at position [386, 75] with size [298, 299] (pixels, y down)
@@ -45,6 +47,7 @@ def test_json_rect_uses_position_and_size_with_y_flipped() -> None:
     assert region_map.region("r2").color == (255, 255, 0)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_json_points_are_relative_to_position() -> None:
     region_map = load_map(CORPUS / "lineFollower" / "linefollower.regions")
     # boundary points [0,0]..[574,299] at position [110, 75]
@@ -52,6 +55,7 @@ def test_json_points_are_relative_to_position() -> None:
     assert region_map.boundary.polygon.bounds == (110.0, -374.0, 684.0, -75.0)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_legacy_tab_separated_regions_load() -> None:
     region_map = load_map(CORPUS / "hideandseek" / "hideandseek.regions")
     # Closet	rect	519	95	146	155	160	32	240
@@ -65,6 +69,7 @@ def test_legacy_tab_separated_regions_load() -> None:
     ]
 
 
+@pytest.mark.usefixtures("corpus")
 def test_obstacles_section_marks_regions_as_obstacles() -> None:
     region_map = load_map(CORPUS / "hideandseek" / "hideandseek.regions")
     assert {r.name for r in region_map.obstacles} == {"Tree", "SchoolWall", "Danger", "Wall"}
@@ -72,6 +77,7 @@ def test_obstacles_section_marks_regions_as_obstacles() -> None:
     assert {r.name for r in fire.obstacles} == {"wall1", "wall2"}
 
 
+@pytest.mark.usefixtures("corpus")
 def test_zero_width_spike_in_a_real_map_is_cleaned() -> None:
     # wall2 has the vertices (1, 242), (1, 241), (1, 242): a spike with no area
     wall = load_map(CORPUS / "firefighting" / "floorplan.regions").region("wall2")
@@ -79,12 +85,14 @@ def test_zero_width_spike_in_a_real_map_is_cleaned() -> None:
     assert (519.0, -561.0) not in list(wall.polygon.exterior.coords)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_transitions_are_read_with_faces() -> None:
     region_map = load_map(CORPUS / "lineFollower" / "linefollower.regions")
     pairs = {frozenset((t.a, t.b)): t.faces for t in region_map.transitions}
     assert pairs[frozenset(("r2", "r1"))] == (((386.0, -75.0), (386.0, -374.0)),)
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("path", CORPUS_MAPS, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_recorded_transitions_equal_computed_adjacency(path: Path) -> None:
     """LTLMoP's Transitions between non-obstacle regions are exactly our adjacency."""
@@ -144,6 +152,7 @@ def test_geojson_map_without_boundary_is_an_error(write: Write) -> None:
         load_map(path)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_decomposing_a_regions_map_without_boundary_is_an_error(write: Write) -> None:
     text = (CORPUS / "hideandseek" / "hideandseek.regions").read_text()
     text = "\n".join(line for line in text.splitlines() if not line.startswith("boundary\t"))
@@ -164,6 +173,7 @@ def test_self_intersecting_polygon_names_the_region_and_line(write: Write) -> No
     assert "points: [[0, 0], [5, 5]" in info.value.context()
 
 
+@pytest.mark.usefixtures("corpus")
 def test_self_intersecting_polygon_in_regions_file_names_the_line(write: Write) -> None:
     text = (CORPUS / "grocery" / "grocery.regions").read_text()
     bowtie = "office\tpoly\t149\t387\t102\t54\t255\t255\t0\t0\t0\t102\t54\t102\t0\t0\t54"
@@ -187,6 +197,7 @@ def test_duplicate_region_names_are_an_error(write: Write) -> None:
         load_map(write("m.yaml", text))
 
 
+@pytest.mark.usefixtures("corpus")
 def test_duplicate_region_names_in_regions_file_are_an_error(write: Write) -> None:
     text = (CORPUS / "grocery" / "grocery.regions").read_text().replace("office\tpoly", "r4\tpoly")
     with pytest.raises(InputError, match="duplicate region name 'r4'"):
@@ -208,6 +219,7 @@ def test_unknown_key_suggests_the_closest_key(write: Write) -> None:
         load_map(write("m.yaml", text))
 
 
+@pytest.mark.usefixtures("corpus")
 def test_unknown_obstacle_name_in_regions_file_is_an_error(write: Write) -> None:
     text = (CORPUS / "grocery" / "grocery.regions").read_text().replace("\nshelf1\n", "\nshelf\n")
     with pytest.raises(InputError, match="unknown obstacle region 'shelf'"):
@@ -240,6 +252,7 @@ def test_invalid_yaml_is_an_error_with_its_line(write: Write) -> None:
         load_map(write("m.yaml", "boundary: [[0, 0]\nregions: ]\n"))
 
 
+@pytest.mark.usefixtures("corpus")
 def test_broken_json_regions_are_an_error_with_their_line(write: Write) -> None:
     text = (CORPUS / "lineFollower" / "linefollower.regions").read_text()
     lines = text.splitlines()

@@ -22,12 +22,14 @@ from mapkit import CORPUS
 from shapely.ops import unary_union
 
 from fprimepy.maps import OTHERS, RegionMap, between, decompose, load_map, within
+from tests.shared import shared_glob
 
-DECOMPOSED_SPECS = sorted(
+DECOMPOSED_SPECS = [
     path
-    for path in CORPUS.glob("*/*.spec")
-    if "RegionMapping:" in path.read_text() and "decompose: False" not in path.read_text()
-)  # decompose defaults to True (LTLMoP's project.py)
+    for path in shared_glob("corpus/ltlmop", "*/*.spec")
+    if not path.exists()  # the placeholder of an absent corpus: the tests skip (CI: fail)
+    or ("RegionMapping:" in path.read_text() and "decompose: False" not in path.read_text())
+]  # decompose defaults to True (LTLMoP's project.py)
 
 
 def spec_section(text: str, header: str) -> list[str]:
@@ -68,11 +70,13 @@ def spec_map(spec: Path) -> tuple[RegionMap, dict[str, list[str]]]:
     return region_map, expected
 
 
+@pytest.mark.usefixtures("corpus")
 def test_the_corpus_has_decomposed_specs_with_locatives() -> None:
     names = {p.parent.name for p in DECOMPOSED_SPECS}
     assert {"grocery", "hideandseek", "DeliverMeals", "firefighting", "CleanRooms"} <= names
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("spec", DECOMPOSED_SPECS, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_decomposition_agrees_with_ltlmop_region_mapping(spec: Path) -> None:
     region_map, expected = spec_map(spec)
@@ -96,6 +100,7 @@ def test_decomposition_agrees_with_ltlmop_region_mapping(spec: Path) -> None:
     assert covered == pytest.approx(free_space.area, abs=tolerance)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_grocery_between_regions_lie_between_their_shelves_rows() -> None:
     region_map, _ = spec_map(CORPUS / "grocery" / "grocery.spec")
     gap = region_map.region("between$r1$and$r2$").polygon

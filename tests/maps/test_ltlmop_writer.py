@@ -11,6 +11,7 @@ from fprimepy.maps import as_pieces, decompose, load_map
 from fprimepy.maps.export import write_decomposition
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize(
     "source",
     [

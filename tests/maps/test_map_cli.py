@@ -52,6 +52,7 @@ def test_map_decompose_writes_yaml_with_mapping_and_adjacency(tmp_path: Path) ->
     assert {"a": "p1", "b": "p2", "length": 150.0} in data["faces"]
 
 
+@pytest.mark.usefixtures("corpus")
 def test_map_decompose_reads_ltlmop_regions_and_writes_json(tmp_path: Path) -> None:
     target = tmp_path / "pieces.json"
     source = CORPUS / "firefighting" / "floorplan.regions"

@@ -29,6 +29,7 @@ def test_rescap_picture_has_two_coloured_panels(tmp_path: Path) -> None:
     assert list(tmp_path.iterdir()) == [target]  # no temporary file left behind
 
 
+@pytest.mark.usefixtures("corpus")
 def test_ltlmop_map_with_obstacles_and_locatives_renders(tmp_path: Path) -> None:
     world = load_map(CORPUS / "hideandseek" / "hideandseek.regions")
     world = world.with_regions(between(world, "Tree", "Wall"))

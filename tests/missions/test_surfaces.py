@@ -9,8 +9,8 @@ scenario on the built-in simulator, shows the same events whichever way one watc
 (e) for the two-robot mission, three ``--node`` processes (tests/transport/test_processes.py plays
     the story there; this module checks the story is the in-process one).
 
-The runs are on the virtual clock, so each surface sees the very same run: with ``--virtual-time``
-and a ground link, the deployment starts once the link is up. Events compare by instance, name and
+The runs are on the virtual clock, so each surface sees the very same run: with ``--wait-ground``
+the deployment starts once the ground link is up. Events compare by instance, name and
 arguments (fprime-cli shows the formatted text, which carries the arguments), not by time.
 """
 
@@ -142,7 +142,15 @@ def test_b_a_connect_clients_run_log_equals_the_in_process_run(
 ) -> None:
     topology, expected = played(name)
     server = subprocess.Popen(
-        _fprimepy("run", str(topology), "--virtual-time", "--quiet", "--serve", "127.0.0.1:0"),
+        _fprimepy(
+            "run",
+            str(topology),
+            "--virtual-time",
+            "--wait-ground",
+            "--quiet",
+            "--serve",
+            "127.0.0.1:0",
+        ),
         env=_env(),
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
@@ -252,7 +260,13 @@ def test_c_fprime_gds_decodes_the_same_events(
         time.sleep(6)  # fprime-cli subscribes; it has no readiness signal
         done = subprocess.run(
             _fprimepy(
-                "run", str(topology), "--virtual-time", "--quiet", "--gds", f"127.0.0.1:{port}"
+                "run",
+                str(topology),
+                "--virtual-time",
+                "--wait-ground",
+                "--quiet",
+                "--gds",
+                f"127.0.0.1:{port}",
             ),
             env=_env(),
             capture_output=True,

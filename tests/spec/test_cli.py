@@ -9,10 +9,12 @@ import pytest
 
 from fprimepy.cli import main
 from fprimepy.spec import compile_path, load_project
+from tests.shared import shared_path
 
-FIREFIGHTING = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec")
+FIREFIGHTING = shared_path("corpus/ltlmop/firefighting/firefighting.spec")
 
 
+@pytest.mark.usefixtures("corpus")
 def test_check_prints_propositions_pieces_and_conjunct_counts(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
@@ -26,6 +28,7 @@ def test_check_prints_propositions_pieces_and_conjunct_counts(
     assert rows["sys_liveness"] == ["│", "6", "│", "0"]
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("fmt", ["json", "slugsin", "jtlv"])
 def test_compile_writes_the_format(
     fmt: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -42,6 +45,7 @@ def test_compile_writes_the_format(
     assert capsys.readouterr().out.startswith("wrote ")
 
 
+@pytest.mark.usefixtures("corpus")
 def test_convert_writes_a_project_and_its_sentences(tmp_path: Path) -> None:
     out = tmp_path / "conv" / "firefighting.yaml"
     assert main(["spec", "convert", str(FIREFIGHTING), "-o", str(out)]) == 0
@@ -55,6 +59,7 @@ def test_convert_writes_a_project_and_its_sentences(tmp_path: Path) -> None:
     )
 
 
+@pytest.mark.usefixtures("corpus")
 def test_convert_inline_keeps_the_sentences_in_the_project(tmp_path: Path) -> None:
     out = tmp_path / "ff.yaml"
     assert main(["spec", "convert", str(FIREFIGHTING), "-o", str(out), "--inline"]) == 0
@@ -68,6 +73,7 @@ def test_convert_inline_keeps_the_sentences_in_the_project(tmp_path: Path) -> No
     )
 
 
+@pytest.mark.usefixtures("corpus")
 def test_convert_of_a_bad_spec_writes_nothing(tmp_path: Path) -> None:
     bad = tmp_path / "bad.spec"
     bad.write_text(
@@ -85,6 +91,7 @@ def test_missing_file_is_exit_code_2(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert "no such project file" in capsys.readouterr().err
 
 
+@pytest.mark.usefixtures("corpus")
 def test_check_ltl_prints_each_sentence_with_its_formulas(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
@@ -94,6 +101,7 @@ def test_check_ltl_prints_each_sentence_with_its_formulas(
     assert "sys_liveness" in out
 
 
+@pytest.mark.usefixtures("corpus")
 def test_readable_formulas_name_regions_and_stay() -> None:
     from fprimepy.spec.json_game import infix
     from fprimepy.spec.readable import readable

@@ -11,6 +11,7 @@ from rich.console import Console
 
 from fprimepy.errors import InputError
 from fprimepy.spec import compile_path
+from tests.shared import shared_path
 from tests.spec.speckit import compile_text
 
 LOCATIVE_PROJECT = """\
@@ -66,10 +67,11 @@ def test_onehot_option_from_the_project(make_project: Callable[..., Path]) -> No
     assert game.region_encoding.bits == game.region_encoding.regions
 
 
+@pytest.mark.usefixtures("corpus")
 def test_spec_without_bit_encoding_is_onehot(tmp_path: Path) -> None:
-    source = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec").read_text()
+    source = shared_path("corpus/ltlmop/firefighting/firefighting.spec").read_text()
     (tmp_path / "floorplan.regions").write_text(
-        Path("/work/shared/corpus/ltlmop/firefighting/floorplan.regions").read_text()
+        shared_path("corpus/ltlmop/firefighting/floorplan.regions").read_text()
     )
     spec = tmp_path / "ff.spec"
     spec.write_text(
@@ -79,8 +81,9 @@ def test_spec_without_bit_encoding_is_onehot(tmp_path: Path) -> None:
     assert game.region_encoding is not None and game.region_encoding.scheme == "onehot"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_slurp_parser_is_refused_with_a_reason(tmp_path: Path) -> None:
-    source = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec").read_text()
+    source = shared_path("corpus/ltlmop/firefighting/firefighting.spec").read_text()
     spec = tmp_path / "s.spec"
     spec.write_text(source.replace("parser: structured", "parser: slurp"))
     with pytest.raises(InputError, match="slurp parser needs LTLMoP's remote"):

@@ -7,10 +7,12 @@ from pathlib import Path
 
 import pytest
 
+from fprimepy import synth
 from fprimepy.spec import compile_path
+from tests.shared import shared_glob, shared_path
 
-CORPUS = Path("/work/shared/corpus/ltlmop")
-SPECS = sorted(CORPUS.glob("*/*.spec"))
+CORPUS = shared_path("corpus/ltlmop")
+SPECS = shared_glob("corpus/ltlmop", "*/*.spec")
 
 
 def _expected_realizable(path: Path) -> bool:
@@ -18,6 +20,7 @@ def _expected_realizable(path: Path) -> bool:
     return not any(word in str(path) for word in ("unsynth", "unreal", "unsat"))
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("path", SPECS, ids=[p.name for p in SPECS])
 def test_corpus_project_compiles(path: Path) -> None:
     compiled = compile_path(str(path))
@@ -37,6 +40,7 @@ def test_corpus_project_compiles(path: Path) -> None:
             assert line.strip() == conjunct.origin.text
 
 
+@pytest.mark.usefixtures("corpus")
 def test_corpus_locatives_become_decomposed_regions() -> None:
     compiled = compile_path(str(CORPUS / "grocery" / "grocery.spec"))
     assert compiled.decomposition is not None
@@ -44,9 +48,9 @@ def test_corpus_locatives_become_decomposed_regions() -> None:
     assert compiled.decomposition.mapping["between$r3$and$r4$"]
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("path", SPECS, ids=[p.name for p in SPECS])
 def test_corpus_verdict_matches_expectation(path: Path) -> None:
-    synth = pytest.importorskip("fprimepy.synth")
     compiled = compile_path(str(path))
     solution = synth.solve(compiled.game, semantics=compiled.project.options.semantics)
     assert solution.realizable == _expected_realizable(path)

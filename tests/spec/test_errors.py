@@ -10,6 +10,7 @@ import pytest
 from fprimepy.cli import main
 from fprimepy.errors import InputError
 from fprimepy.spec import compile_path
+from tests.shared import shared_path
 
 HEAD = "Env starts with false\n# a comment line\n"
 
@@ -143,13 +144,14 @@ def test_proposition_named_like_a_region_is_refused(make_project: Callable[..., 
     assert info.value.message == "'r2' is both an action and a region of the map; rename one"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_disabled_proposition_says_it_is_disabled(tmp_path: Path) -> None:
-    source = Path("/work/shared/corpus/ltlmop/unsynth/unsynth_simple.spec").read_text()
+    source = shared_path("corpus/ltlmop/unsynth/unsynth_simple.spec").read_text()
     spec = tmp_path / "u.spec"
     spec.write_text(
         source.replace(
             "RegionFile: # Relative path of region description file\n../firefighting/",
-            "RegionFile: # Relative path of region description file\n/work/shared/corpus/ltlmop/firefighting/",
+            f"RegionFile: # Relative path of region description file\n{shared_path('corpus/ltlmop/firefighting')}/",
         ).replace("Always porch", "Always not person")
     )
     with pytest.raises(InputError) as info:
@@ -160,10 +162,11 @@ def test_disabled_proposition_says_it_is_disabled(tmp_path: Path) -> None:
     )
 
 
+@pytest.mark.usefixtures("corpus")
 def test_obstacle_is_not_a_region_the_robot_can_be_in(tmp_path: Path) -> None:
-    source = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec").read_text()
+    source = shared_path("corpus/ltlmop/firefighting/firefighting.spec").read_text()
     (tmp_path / "floorplan.regions").write_text(
-        Path("/work/shared/corpus/ltlmop/firefighting/floorplan.regions").read_text()
+        shared_path("corpus/ltlmop/firefighting/floorplan.regions").read_text()
     )
     spec = tmp_path / "ff.spec"
     spec.write_text(source.replace("Robot starts in porch with false", "Robot starts in wall1"))

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from fprimepy import synth
 from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var, conj
 from fprimepy.logic.game import PARTS
 from fprimepy.spec import (
@@ -20,10 +21,11 @@ from fprimepy.spec import (
 )
 from fprimepy.spec.infix import parse_ltl
 from fprimepy.spec.slugsin import prefix
+from tests.shared import shared_glob, shared_path
 from tests.spec.speckit import compile_text, equivalent, parse_prefix, read_slugsin
 
-CORPUS = Path("/work/shared/corpus/ltlmop")
-SPECS = sorted(CORPUS.glob("*/*.spec"))
+CORPUS = shared_path("corpus/ltlmop")
+SPECS = shared_glob("corpus/ltlmop", "*/*.spec")
 SECTION_OF = {
     "env_init": "ENV_INIT",
     "sys_init": "SYS_INIT",
@@ -44,6 +46,7 @@ def test_prefix_notation_of_each_operator() -> None:
     assert prefix(conj([])) == "1"
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("path", SPECS, ids=[p.name for p in SPECS])
 def test_slugsin_of_corpus_project_parses_back_to_the_same_game(path: Path, tmp_path: Path) -> None:
     game = compile_path(str(path)).game
@@ -70,12 +73,14 @@ def test_slugsin_of_corpus_project_parses_back_to_the_same_game(path: Path, tmp_
             assert equivalent(original, parsed)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_slugsin_matches_the_corpus_layout() -> None:
-    corpus = read_slugsin(Path("/work/shared/corpus/gr1/grid_4x4_k2.slugsin").read_text())
+    corpus = read_slugsin(shared_path("corpus/gr1/grid_4x4_k2.slugsin").read_text())
     ours = read_slugsin(game_to_slugsin(compile_text("Visit r1").game))
     assert list(ours) == list(corpus)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_jtlv_pair_declares_the_variables_and_parses_back(tmp_path: Path) -> None:
     game = compile_path(str(CORPUS / "firefighting" / "firefighting.spec")).game
     smv, ltl = tmp_path / "ff.smv", tmp_path / "ff.ltl"
@@ -111,10 +116,11 @@ def test_jtlv_pair_declares_the_variables_and_parses_back(tmp_path: Path) -> Non
                 assert equivalent(original, back)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_json_has_the_corpus_shape_and_the_same_formulas() -> None:
     game = compile_path(str(CORPUS / "firefighting" / "firefighting.spec")).game
     data = json.loads(json.dumps(game_to_json(game, "robotics")))
-    corpus = json.loads(Path("/work/shared/corpus/gr1/grid_4x4_k2.json").read_text())
+    corpus = json.loads(shared_path("corpus/gr1/grid_4x4_k2.json").read_text())
     for key in ("env_vars", "sys_vars", *PARTS):
         assert type(data[key]) is type(corpus[key]), key
     assert data["env_vars"] == list(game.env_vars)
@@ -131,8 +137,8 @@ def test_json_has_the_corpus_shape_and_the_same_formulas() -> None:
         assert len(data["origins"][part]) == len(formulas)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_json_is_read_by_the_synthesizer(tmp_path: Path) -> None:
-    synth = pytest.importorskip("fprimepy.synth")
     game = compile_path(str(CORPUS / "firefighting" / "firefighting.spec")).game
     path = tmp_path / "ff.json"
     path.write_text(json.dumps(game_to_json(game)))

@@ -5,13 +5,14 @@ unrealizable, and every environment failure realizable (a GR(1) game the environ
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
+from fprimepy import synth
 from fprimepy.spec import SourceText, compile_project, load_project
+from tests.shared import shared_path
 
-SPEC = Path("/work/shared/corpus/ltlmop/unsynth/unsynth_simple.spec")
+SPEC = shared_path("corpus/ltlmop/unsynth/unsynth_simple.spec")
 
 
 def _blocks() -> list[tuple[str, tuple[tuple[int, str], ...]]]:
@@ -27,13 +28,16 @@ def _blocks() -> list[tuple[str, tuple[tuple[int, str], ...]]]:
     return [(title, tuple(lines)) for title, lines in blocks if lines]
 
 
-BLOCKS = _blocks()
+#: the cases; one placeholder when the corpus is absent (its tests then skip, or fail in CI)
+BLOCKS = _blocks() if SPEC.is_file() else [("<no LTLMoP corpus>", ())]
 
 
+@pytest.mark.usefixtures("corpus")
 def test_the_catalogue_has_ten_cases() -> None:
     assert len(BLOCKS) == 10
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize(("title", "lines"), BLOCKS, ids=[b[0] for b in BLOCKS])
 def test_failure_case_verdict(title: str, lines: tuple[tuple[int, str], ...]) -> None:
     project = replace(
@@ -46,6 +50,5 @@ def test_failure_case_verdict(title: str, lines: tuple[tuple[int, str], ...]) ->
     assert {c.origin.line for _, c in compiled.game.conjuncts() if c.origin.kind == "sentence"} <= {
         n for n, _ in lines
     }
-    synth = pytest.importorskip("fprimepy.synth")
     realizable = synth.solve(compiled.game, semantics="robotics").realizable
     assert realizable == title.startswith("Environment")

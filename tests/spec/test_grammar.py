@@ -11,9 +11,10 @@ import lark
 import pytest
 
 from fprimepy.spec.parser import sentence_lines
+from tests.shared import shared_path
 from tests.spec.test_golden import CASES
 
-CORPUS = Path("/work/shared/corpus/ltlmop")
+CORPUS = shared_path("corpus/ltlmop")
 SPECS = Path(__file__).resolve().parents[2] / "specs"
 
 
@@ -38,6 +39,7 @@ def _sentences() -> list[str]:
 SENTENCES = _sentences()
 
 
+@pytest.mark.usefixtures("corpus")
 def test_there_are_many_sentences_to_check() -> None:
     assert len(SENTENCES) > 150
 

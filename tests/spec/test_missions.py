@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from fprimepy import synth
 from fprimepy.spec import compile_path, load_project
 from tests.spec.speckit import reference, sentence_conjuncts
 
@@ -57,7 +58,6 @@ def test_rescap_is_thesis_example_4_1() -> None:
 def test_mission_compiles_and_is_realizable(path: Path) -> None:
     compiled = compile_path(str(path))
     assert not compiled.warnings
-    synth = pytest.importorskip("fprimepy.synth")
     assert synth.solve(compiled.game, semantics=compiled.project.options.semantics).realizable
 
 

@@ -11,11 +11,13 @@ from fprimepy.errors import InputError
 from fprimepy.logic.formula import Iff, Implies, Next, Not, Var, evaluate
 from fprimepy.spec import Action, compile_path, load_project, project_to_yaml
 from fprimepy.spec.ltlmop_file import read_spec_file
+from tests.shared import shared_path
 
-CORPUS = Path("/work/shared/corpus/ltlmop")
+CORPUS = shared_path("corpus/ltlmop")
 FIREFIGHTING = CORPUS / "firefighting" / "firefighting.spec"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_spec_file_sections_options_and_enabled_propositions() -> None:
     spec = read_spec_file(FIREFIGHTING)
     assert spec.sensors == (("fire", False), ("person", True), ("hazardous_item", True))
@@ -30,6 +32,7 @@ def test_spec_file_sections_options_and_enabled_propositions() -> None:
     assert spec.config_name == "Basic Simulation"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_spec_text_keeps_the_line_numbers_of_the_file() -> None:
     spec = read_spec_file(FIREFIGHTING)
     lines = FIREFIGHTING.read_text().splitlines()
@@ -38,6 +41,7 @@ def test_spec_text_keeps_the_line_numbers_of_the_file() -> None:
     assert (50, "Env starts with false") in spec.spec_lines
 
 
+@pytest.mark.usefixtures("corpus")
 def test_spec_project_uses_enabled_propositions_and_ltlmop_semantics() -> None:
     project = load_project(FIREFIGHTING)
     assert project.sensors == ("person", "hazardous_item")
@@ -47,6 +51,7 @@ def test_spec_project_uses_enabled_propositions_and_ltlmop_semantics() -> None:
     assert project.options.region_encoding == "binary"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_relative_region_file_resolves_next_to_the_spec() -> None:
     project = load_project(CORPUS / "unsynth" / "unsynth_counter.spec")
     assert project.map_path is not None
@@ -153,6 +158,7 @@ def test_gr1_yaml_rejects_next_in_liveness(tmp_path: Path) -> None:
         compile_path(str(path))
 
 
+@pytest.mark.usefixtures("corpus")
 def test_raw_ltl_mode_splits_assumptions_and_guarantees() -> None:
     compiled = compile_path(str(CORPUS / "ltlworkshop" / "patrol.spec"))
     game = compiled.game
@@ -183,6 +189,7 @@ def test_raw_ltl_lines_above_the_dashes_are_assumptions(make_project: Callable[.
     assert [c.origin.line for c in game.sys_liveness] == [4]
 
 
+@pytest.mark.usefixtures("corpus")
 def test_project_to_yaml_round_trips(tmp_path: Path) -> None:
     project = load_project(FIREFIGHTING)
     path = tmp_path / "ff.yaml"

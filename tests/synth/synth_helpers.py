@@ -8,15 +8,15 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable
-from pathlib import Path
 
 import networkx as nx
 
 from fprimepy.logic import Automaton, Conjunct, Formula, GR1Game, Origin
 from fprimepy.logic.formula import evaluate, variables
 from fprimepy.synth import parse_infix
+from tests.shared import shared_path
 
-CORPUS = Path("/work/shared/corpus/gr1")
+CORPUS = shared_path("corpus/gr1")
 
 Checker = Callable[[GR1Game, Automaton, str], None]
 

@@ -14,6 +14,7 @@ GRID = CORPUS / "grid_4x4_k2.slugsin"
 UNREAL = CORPUS / "grid_4x4_k2_unreal.slugsin"
 
 
+@pytest.mark.usefixtures("corpus")
 def test_realizable_slugsin_exits_0_and_reports(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["synth", "--slugsin", str(GRID), "--no-verify"]) == 0
     out = capsys.readouterr().out
@@ -21,16 +22,19 @@ def test_realizable_slugsin_exits_0_and_reports(capsys: pytest.CaptureFixture[st
     assert "strategy: " in out and " states, 1 initial" in out
 
 
+@pytest.mark.usefixtures("corpus")
 def test_realizability_only_extracts_no_strategy(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["synth", "--json", str(CORPUS / "grid_4x4_k2.json"), "--realizability-only"]) == 0
     assert "strategy:" not in capsys.readouterr().out
 
 
+@pytest.mark.usefixtures("corpus")
 def test_unrealizable_exits_3(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["synth", "--slugsin", str(UNREAL)]) == 3
     assert "grid_4x4_k2_unreal: unrealizable" in capsys.readouterr().out
 
 
+@pytest.mark.usefixtures("corpus")
 def test_strategy_is_verified_and_written(tmp_path: Path) -> None:
     out = tmp_path / "grid.aut"
     assert main(["synth", str(GRID), "-o", str(out)]) == 0
@@ -38,6 +42,7 @@ def test_strategy_is_verified_and_written(tmp_path: Path) -> None:
     assert 0 < len(aut) < 193
 
 
+@pytest.mark.usefixtures("corpus")
 def test_format_option_overrides_the_suffix(tmp_path: Path) -> None:
     out = tmp_path / "grid.txt"
     args = ["synth", "--slugsin", str(GRID), "--no-verify", "-o", str(out), "--format", "dot"]
@@ -45,6 +50,7 @@ def test_format_option_overrides_the_suffix(tmp_path: Path) -> None:
     assert out.read_text().lstrip().startswith("digraph")
 
 
+@pytest.mark.usefixtures("corpus")
 def test_autoref_backend_and_robotics_semantics(capsys: pytest.CaptureFixture[str]) -> None:
     args = ["synth", "--slugsin", str(GRID), "--backend", "autoref", "--semantics", "robotics"]
     assert main([*args, "--realizability-only"]) == 0
@@ -68,6 +74,7 @@ def test_bad_slugsin_exits_2_with_the_place(
     assert not out.exists()
 
 
+@pytest.mark.usefixtures("corpus")
 def test_two_specs_are_bad_input() -> None:
     assert main(["synth", str(GRID), str(UNREAL)]) == 2
 
@@ -76,10 +83,12 @@ def test_no_spec_is_bad_input() -> None:
     assert main(["synth"]) == 2
 
 
+@pytest.mark.usefixtures("corpus")
 def test_explain_of_a_realizable_spec_has_nothing_to_replay() -> None:
     assert main(["synth", "explain", str(GRID)]) == 0
 
 
+@pytest.mark.usefixtures("corpus")
 def test_explicit_strategy_past_max_states_exits_1_and_suggests_symbolic(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

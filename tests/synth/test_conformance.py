@@ -93,6 +93,7 @@ def test_hand_game_verdict(
         check_strategy(game, solution.strategy(), semantics)
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("name", sorted(SMALL_CORPUS))
 def test_small_corpus_verdict(name: str, backend: str, check_strategy: Checker) -> None:
     game = read_slugsin(CORPUS / f"{name}.slugsin")
@@ -102,6 +103,7 @@ def test_small_corpus_verdict(name: str, backend: str, check_strategy: Checker) 
         check_strategy(game, solution.strategy(), "standard")
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("name", sorted(MEDIUM_CORPUS))
 def test_medium_corpus_verdict_on_cudd(name: str) -> None:
     path = CORPUS / f"{name}.json"
@@ -119,6 +121,7 @@ def test_backends_agree_on_the_winning_set(name: str, winning: int) -> None:
     assert counts == [winning, winning]
 
 
+@pytest.mark.usefixtures("corpus")
 def test_corpus_unrealizable_grid_has_no_winning_state_on_either_backend() -> None:
     game = read_slugsin(CORPUS / "grid_4x4_k2_unreal.slugsin")
     for backend_name in BACKENDS:
@@ -126,6 +129,7 @@ def test_corpus_unrealizable_grid_has_no_winning_state_on_either_backend() -> No
         assert solution.winning == solution.symbolic.bdd.false
 
 
+@pytest.mark.usefixtures("corpus")
 def test_reordering_off_gives_the_same_verdict() -> None:
     game = read_slugsin(CORPUS / "amba_ahb_realizable_amba_ahb_1.slugsin")
     assert solve(game, reorder=False).realizable

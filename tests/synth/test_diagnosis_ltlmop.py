@@ -13,12 +13,13 @@ from rich.console import Console
 from fprimepy.logic import GR1Game
 from fprimepy.spec import compile_path
 from fprimepy.synth.diagnosis import diagnose, explain
+from tests.shared import need, shared_path
 
-UNSYNTH = Path("/work/shared/corpus/ltlmop/unsynth")
+UNSYNTH = shared_path("corpus/ltlmop/unsynth")
 SIMPLE = UNSYNTH / "unsynth_simple.spec"
 SPEC_HEADER = "Spec: # Specification in structured English\n"
 
-pytestmark = pytest.mark.skipif(not SIMPLE.is_file(), reason="the LTLMoP corpus is not here")
+pytestmark = pytest.mark.usefixtures("corpus")
 
 
 def cases() -> list[tuple[str, list[str]]]:
@@ -133,6 +134,7 @@ def test_every_case_of_the_corpus_file_is_covered() -> None:
 
 @pytest.fixture(scope="module")
 def games(tmp_path_factory: pytest.TempPathFactory) -> dict[str, GR1Game]:
+    need("corpus/ltlmop/unsynth")  # module scope: before the function-scoped `corpus` fixture
     directory = tmp_path_factory.mktemp("unsynth")
     return {
         title: compile_path(str(write_case(directory, f"case{k}", sentences))).game

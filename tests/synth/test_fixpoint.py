@@ -121,6 +121,7 @@ def test_early_exit_reports_a_superset_that_already_fails() -> None:
     assert (full.z & ~fast.z) == g.bdd.false
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize(
     "name", ["grid_4x4_k2", "grid_4x4_k2_unreal", "gen_buf_realizable_5_genbuf"]
 )

@@ -153,6 +153,7 @@ def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
         read_slugsin(tmp_path / "nope.slugsin")
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("name", ["grid_4x4_k2", "amba_ahb_realizable_amba_ahb_1"])
 def test_slugsin_and_json_of_a_corpus_game_give_the_same_bdds(name: str) -> None:
     a = build_symbolic(read_slugsin(CORPUS / f"{name}.slugsin"), "cudd")

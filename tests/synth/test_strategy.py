@@ -75,12 +75,14 @@ def test_state_ids_are_breadth_first_and_deterministic() -> None:
     assert order == sorted(order)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_max_states_bounds_the_enumeration() -> None:
     solution = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin"))
     with pytest.raises(OverflowError, match="more than 10 states"):
         solution.strategy(max_states=10)
 
 
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("name", ["grid_4x4_k2", "amba_ahb_realizable_amba_ahb_1"])
 def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
     game = read_slugsin(CORPUS / f"{name}.slugsin")
@@ -88,6 +90,7 @@ def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
     check_strategy(game, aut, "standard")
 
 
+@pytest.mark.usefixtures("corpus")
 def test_grid_4x4_strategy_is_smaller_than_slugs() -> None:
     aut = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin")).strategy()
     assert len(aut) < 193  # slugs --explicitStrategy: 193 states

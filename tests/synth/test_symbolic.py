@@ -33,6 +33,7 @@ def test_variables_sit_next_to_their_primed_copies_env_first() -> None:
     assert levels == list(range(8))
 
 
+@pytest.mark.usefixtures("corpus")
 def test_reordering_keeps_each_pair_together() -> None:
     solution = solve(read_slugsin(CORPUS / "gen_buf_realizable_5_genbuf.slugsin"))
     g = solution.symbolic
@@ -63,6 +64,7 @@ def test_nested_next_is_an_input_error() -> None:
         build_symbolic(game)
 
 
+@pytest.mark.usefixtures("corpus")
 def test_formula_of_a_part_is_its_transition_bdd() -> None:
     game = read_slugsin(CORPUS / "grid_8x8_k2.slugsin")
     g = build_symbolic(game)

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from fprimepy.cli import main
+from tests.shared import shared_path
 
 SLUGSIN = """\
 [INPUT]
@@ -101,10 +102,10 @@ def test_automaton_without_the_game_variables_is_wrong(game: Path, tmp_path: Pat
     assert main(["verify", "--slugsin", str(game), str(aut)]) == 1
 
 
-FIREFIGHTING = Path("/work/shared/corpus/ltlmop/firefighting/firefighting.spec")
+FIREFIGHTING = shared_path("corpus/ltlmop/firefighting/firefighting.spec")
 
 
-@pytest.mark.skipif(not FIREFIGHTING.is_file(), reason="the LTLMoP corpus is not here")
+@pytest.mark.usefixtures("corpus")
 def test_ltlmop_spec_and_solver_strategy(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

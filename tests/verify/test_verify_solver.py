@@ -4,7 +4,6 @@ strategies deliberately broken."""
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
@@ -12,11 +11,12 @@ from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth import read_slugsin, solve
 from fprimepy.synth.formats import parse_aut_text, to_aut_text
 from fprimepy.verify import verify
+from tests.shared import shared_path
 
-GR1 = Path("/work/shared/corpus/gr1")
-LTLMOP = Path("/work/shared/corpus/ltlmop")
+GR1 = shared_path("corpus/gr1")
+LTLMOP = shared_path("corpus/ltlmop")
 
-pytestmark = pytest.mark.skipif(not GR1.is_dir(), reason="the corpus is not here")
+pytestmark = pytest.mark.usefixtures("corpus")
 
 
 def strategy(game: GR1Game, semantics: str) -> Automaton:

@@ -31,8 +31,12 @@ import time
 from pathlib import Path
 from typing import Any
 
-CORPUS = Path("/work/shared/corpus/gr1")
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from tests.shared import shared_path, where  # noqa: E402
+
+CORPUS = shared_path("corpus", "gr1")
 
 
 def _worker_fprimepy(name: str, max_states: int, max_seconds: float) -> None:
@@ -141,6 +145,8 @@ def main() -> None:
         else:
             _worker_omega(name)
         return
+    if not CORPUS.is_dir():
+        sys.exit(f"no GR(1) corpus: corpus/gr1 of the shared folder, looked for in {where()}")
     names = sorted(p.stem for p in CORPUS.glob(f"{args.games}.slugsin"))
     runs: dict[str, list[dict[str, Any]]] = {n: [] for n in names}
     notes: dict[str, list[str]] = {n: [] for n in names}

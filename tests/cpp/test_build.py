@@ -1,0 +1,280 @@
+"""The generated F Prime projects build against the real framework and behave like Python.
+
+Each project is generated and built once per session (see conftest.py); the ResCap binary is then
+run on its own (its text logger prints the events) and through fprime-gds 3.5.0, the ground
+system of F Prime v3.5, where ``fprime-cli`` decodes its events by name.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager, suppress
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+
+from fprimepy.fpp import export_topology, fpp_dictionary
+from fprimepy.topology import load_topology
+from tests.cpp.conftest import Build, FprimeTools
+
+pytestmark = pytest.mark.slow
+
+SHOW = re.compile(r"State #(\d+) === (.*)\.$")
+# SET_ENV at these seconds after the deployment starts, mid-way between two transitions (a move
+# takes 5 s from the latest change: 9, 14, 19, then 16.5 + 5 = 21.5, 26.5)
+ENEMY_AT, CASUALTY_AT, RUN_FOR = 16.5, 24.0, 40.0
+
+
+def _names(dictionary: dict[str, list[dict[str, object]]], kind: str, key: str) -> dict[str, int]:
+    """``instance.item`` -> id, without the deployment's module prefix; parameter commands by
+    fprimepy's names (F Prime calls ``X_PRM_SET`` ``X_PARAM_SET``)."""
+    return {
+        ".".join(str(e["name"]).split(".")[-2:]).replace("_PARAM_", "_PRM_"): int(str(e[key]))
+        for e in dictionary[kind]
+    }
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _collapse(seq: list[tuple[int, str]]) -> list[tuple[int, str]]:
+    return [x for i, x in enumerate(seq) if i == 0 or seq[i - 1] != x]
+
+
+def test_user_components_build_as_skeletons_and_keep_their_opcodes(mission_build: Build) -> None:
+    assert mission_build.binary.is_file()
+    dictionary = json.loads(mission_build.dictionary.read_text(encoding="utf-8"))
+    commands = _names(dictionary, "commands", "opcode")
+    assert commands["counter.Counter_Set"] == 0x20202
+    assert commands["signalGen.SignalGen_Settings"] == 0x20011
+    assert commands["cmdDisp.CMD_NO_OP"] == 0x0100  # F Prime's own dispatcher, at fprimepy's id
+
+
+def test_rescap_mission_has_the_same_ids_and_opcodes_in_both_dictionaries(
+    mission_build: Build, rescap_deployment: Path
+) -> None:
+    cpp = json.loads(mission_build.dictionary.read_text(encoding="utf-8"))
+    py = fpp_dictionary(export_topology(load_topology(rescap_deployment / "topology.yaml")))
+    services = {"cmdDisp", "eventLogger", "tlmStore", "prmDb", "timeSource", "rateDriver"}
+    services |= {"rateGroup1"}
+    for kind, key in (
+        ("commands", "opcode"),
+        ("events", "id"),
+        ("telemetryChannels", "id"),
+        ("parameters", "id"),
+    ):
+        ours = {k: v for k, v in _names(py, kind, key).items() if k.split(".")[0] not in services}
+        theirs = _names(cpp, kind, key)
+        assert ours, kind
+        assert {k: theirs.get(k) for k in ours} == ours, kind
+
+
+def test_rescap_binary_takes_off_and_shows_the_first_transitions_like_python(
+    mission_build: Build, rescap_deployment: Path, tmp_path: Path
+) -> None:
+    run = subprocess.run(
+        ["timeout", "-s", "INT", "16", str(mission_build.binary)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    shown = [
+        (int(m.group(1)), m.group(2))
+        for line in run.stdout.splitlines()
+        if "SHOW_TRANSITION" in line and (m := SHOW.search(line))
+    ]
+    assert shown[:2] == [
+        (
+            0,
+            "@Sensor: enemy[0] ground_casualty[0]; @Action: attack[0] attack_over[0] "
+            "take_photo[0]; @Customs: attack_mode[0]; @Region: p1(left)",
+        ),
+        (
+            1,
+            "@Sensor: enemy[0] ground_casualty[0]; @Action: attack[0] attack_over[0] "
+            "take_photo[0]; @Customs: attack_mode[0]; @Region: p1(left)",
+        ),
+    ]
+    assert "STARTFINISHED" in run.stdout
+
+
+@contextmanager
+def _gds(tools: FprimeTools, dictionary: Path, folder: Path) -> Iterator[tuple[int, list[str]]]:
+    """fprime-gds 3.5.0 on 127.0.0.1 with its own ZeroMQ transport: (its port, the CLI options)."""
+    port, tts = _free_port(), _free_port()
+    zmq = [f"ipc://{folder}/gds-in", f"ipc://{folder}/gds-out"]
+    (folder / "logs").mkdir()
+    proc = subprocess.Popen(
+        [
+            str(tools.bin / "fprime-gds"),
+            "-n",
+            "-g",
+            "none",
+            "--dictionary",
+            str(dictionary),
+            "--ip-address",
+            "127.0.0.1",
+            "--ip-port",
+            str(port),
+            "--zmq-transport",
+            *zmq,
+            "--tts-addr",
+            "127.0.0.1",
+            "--tts-port",
+            str(tts),
+            "-l",
+            str(folder / "logs"),
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+        env=tools.env(),
+    )
+    try:
+        time.sleep(5)  # the GDS binds its transport and its server socket
+        assert proc.poll() is None, "fprime-gds exited"
+        yield port, ["--dictionary", str(dictionary), "--zmq-transport", *zmq]
+    finally:
+        os.killpg(proc.pid, signal.SIGINT)  # its comm process ignores SIGTERM
+        with suppress(subprocess.TimeoutExpired):
+            proc.wait(timeout=10)
+        time.sleep(1)
+        with suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)  # whatever of its group is left
+        proc.wait(timeout=10)
+
+
+def _cpp_run(tools: FprimeTools, build: Build, folder: Path) -> list[dict[str, str]]:
+    """Run the binary through fprime-gds, SET_ENV at fixed times; the events fprime-cli decodes."""
+    with _gds(tools, build.dictionary, folder) as (port, cli):
+        events_out = (folder / "events.jsonl").open("w")
+        events = subprocess.Popen(
+            [str(tools.bin / "fprime-cli"), "events", "-j", *cli],
+            stdout=events_out,
+            stderr=subprocess.DEVNULL,
+            start_new_session=True,
+            env=tools.env(),
+        )
+
+        def send(sensor: str) -> None:
+            subprocess.run(
+                [
+                    str(tools.bin / "fprime-cli"),
+                    "command-send",
+                    "Mission.envManager.SET_ENV",
+                    "--arguments",
+                    sensor,
+                    "true",
+                    *cli,
+                ],
+                capture_output=True,
+                env=tools.env(),
+                timeout=60,
+                check=True,
+            )
+
+        latency = 0.0
+        for _ in range(2):  # before the binary is up: how long fprime-cli takes to send (warm)
+            latency = time.monotonic()
+            send("enemy")
+            latency = time.monotonic() - latency
+        app = subprocess.Popen(
+            [str(build.binary), "-a", "127.0.0.1", "-p", str(port)],
+            cwd=folder,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        began = time.monotonic()
+        (folder / "started").write_text(repr(time.time()), encoding="utf-8")
+        try:
+            for at, sensor in ((ENEMY_AT, "enemy"), (CASUALTY_AT, "ground_casualty")):
+                time.sleep(max(0.0, began + at - latency - time.monotonic()))
+                # fprime-cli 3.5 command-send now and then loses its command (it exits as soon as
+                # it has published it): send twice; a repeated SET_ENV changes nothing.
+                sent = time.monotonic()
+                send(sensor)
+                latency = time.monotonic() - sent
+                send(sensor)
+            time.sleep(max(0.0, began + RUN_FOR - time.monotonic()))
+        finally:
+            app.send_signal(signal.SIGINT)
+            app.wait(timeout=20)
+            time.sleep(1)
+            os.killpg(events.pid, signal.SIGINT)
+            events.wait(timeout=20)
+            events_out.close()
+    lines = (folder / "events.jsonl").read_text(encoding="utf-8").splitlines()
+    return [json.loads(line) for line in lines if line.startswith("{")]
+
+
+def _python_run(deployment: Path, folder: Path) -> list[tuple[int, str]]:
+    scenario = folder / "scenario.yaml"
+    scenario.write_text(
+        f"duration: {RUN_FOR}\ntimeline:\n"
+        f"  - {{at: {ENEMY_AT}, set: {{enemy: true}}}}\n"
+        f"  - {{at: {CASUALTY_AT}, set: {{ground_casualty: true}}}}\n",
+        encoding="utf-8",
+    )
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "fprimepy.cli",
+            "run",
+            str(deployment / "topology.yaml"),
+            "--scenario",
+            str(scenario),
+            "--duration",
+            str(RUN_FOR),
+            "--virtual-time",
+        ],
+        cwd=deployment,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=True,
+    )
+    return [
+        (int(m.group(1)), m.group(2))
+        for line in run.stdout.splitlines()
+        if "resCapExecutor.SHOW_TRANSITION" in line and (m := SHOW.search(line))
+    ]
+
+
+def test_cpp_and_python_missions_show_the_same_transitions_through_fprime_gds(
+    fprime_tools: FprimeTools, mission_build: Build, rescap_deployment: Path, tmp_path: Path
+) -> None:
+    events = _cpp_run(fprime_tools, mission_build, tmp_path)
+    names = [e["name"] for e in events]
+    assert "Mission.resCapExecutor.SHOW_TRANSITION" in names  # decoded by name by fprime-cli
+    seconds = [datetime.fromisoformat(e["time"]).timestamp() for e in events]
+    start = float((tmp_path / "started").read_text(encoding="utf-8"))  # the binary's start
+    for sensor, at in (("enemy", ENEMY_AT), ("ground_casualty", CASUALTY_AT)):
+        sent = [
+            t - start
+            for e, t in zip(events, seconds, strict=True)
+            if e["name"].endswith(("ENV_SET", "ENV_UPDATE")) and f"{sensor} = " in e["display_text"]
+        ]
+        # inside the same 5 s window between two transitions as in the Python run
+        assert sent and abs(min(sent) - at) < 2.2, (sensor, sent)
+    cpp = [
+        (int(m.group(1)), m.group(2))
+        for e in events
+        if e["name"].endswith("SHOW_TRANSITION") and (m := SHOW.search(e["display_text"]))
+    ]
+    python = _python_run(rescap_deployment, tmp_path)
+    assert len(_collapse(python)) >= 4  # take-off, patrol, enemy, casualty
+    assert _collapse(cpp) == _collapse(python)
