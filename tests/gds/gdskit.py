@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
+import os
+import signal
+import socket
+import subprocess
 from pathlib import Path
 from typing import Any
 
@@ -42,3 +47,25 @@ def sequencer_topology(tmp_path: Path) -> Path:
     path = tmp_path / "seqref.yaml"
     path.write_text(SEQUENCER_TOPOLOGY)
     return path
+
+
+def free_port() -> int:
+    """A free TCP port on 127.0.0.1 (for a server a test starts)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port: int = s.getsockname()[1]
+        return port
+
+
+def stop_process_group(proc: subprocess.Popen[bytes]) -> None:
+    """Stop a process a test started with ``start_new_session=True``, and its whole group."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=5)
+    # fprime-gds's comm and plugin processes share the group and may outlive its parent
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(proc.pid, signal.SIGKILL)

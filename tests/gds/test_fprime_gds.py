@@ -9,12 +9,10 @@ the events (no ``-t``: with ``-t SECONDS`` it waits for a single event) prints e
 
 from __future__ import annotations
 
-import contextlib
 import importlib.util
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -26,34 +24,13 @@ import pytest
 
 from fprimepy.cli import main
 from fprimepy.gds.framing import CcsdsFraming
-from tests.gds.gdskit import REF, ROOT, sequencer_topology
+from tests.gds.gdskit import REF, ROOT, free_port, sequencer_topology, stop_process_group
 
 BIN = Path(sys.executable).parent
 HAVE_GDS = importlib.util.find_spec("fprime_gds") is not None and (BIN / "fprime-gds").exists()
 needs_gds = pytest.mark.skipif(
     not HAVE_GDS, reason="fprime-gds is not installed (pip install fprime-gds==4.4.1)"
 )
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
-
-
-def _stop(proc: subprocess.Popen[bytes]) -> None:
-    """Stop a process this test started, and its children (it leads its own process group)."""
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGTERM)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=5)
-    # the GDS's comm and plugin processes share the group and may outlive its parent
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(proc.pid, signal.SIGKILL)
 
 
 def _today() -> set[str]:
@@ -150,7 +127,7 @@ def _gds_test_api(folder: Path, common: list[str]) -> None:
 def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str) -> None:
     dictionary = tmp_path / "RefTopologyDictionary.json"
     assert main(["dict", str(REF), "-o", str(dictionary)]) == 0
-    port = _free_port()
+    port = free_port()
     zmq = ["--zmq-transport", f"ipc://{tmp_path}/zin", f"ipc://{tmp_path}/zout"]
     selection = "fprime" if framing == "fprime" else "space-packet-space-data-link"
     common = ["--dictionary", str(dictionary), *zmq]
@@ -249,8 +226,8 @@ def test_fprime_gds_commands_a_fprimepy_deployment(tmp_path: Path, framing: str)
             _gds_test_api(tmp_path, common)
     finally:
         if fsw is not None:
-            _stop(fsw)
-        _stop(gds)
+            stop_process_group(fsw)
+        stop_process_group(gds)
 
 
 def test_fprime_gds_ccsds_deframer_reads_our_tm_frames() -> None:
@@ -275,7 +252,7 @@ def test_fprime_cli_events_prints_every_event_of_a_virtual_time_deployment(tmp_p
     topology = sequencer_topology(tmp_path)
     dictionary = tmp_path / "SeqRefTopologyDictionary.json"
     assert main(["dict", str(topology), "-o", str(dictionary)]) == 0
-    port = _free_port()
+    port = free_port()
     zmq = ["--zmq-transport", f"ipc://{tmp_path}/zin", f"ipc://{tmp_path}/zout"]
     common = ["--dictionary", str(dictionary), *zmq]
     today = _today()
@@ -350,8 +327,8 @@ def test_fprime_cli_events_prints_every_event_of_a_virtual_time_deployment(tmp_p
             if watcher.stdout is not None:
                 watcher.stdout.close()
         if fsw is not None:
-            _stop(fsw)
-        _stop(gds)
+            stop_process_group(fsw)
+        stop_process_group(gds)
     out = "".join(lines)
     shown = _event_lines(out)
     assert all(f"Count set to {v}" in out for v in (11, 12, 13)), out

@@ -21,8 +21,6 @@ import json
 import os
 import re
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import time
@@ -32,6 +30,7 @@ from pathlib import Path
 import pytest
 
 from fprimepy.cli import main
+from tests.gds.gdskit import free_port, stop_process_group
 from tests.missions.conftest import MISSIONS
 
 BIN = Path(sys.executable).parent
@@ -52,25 +51,6 @@ def _env() -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if k != "FPRIMEPY_DICTIONARY"}
     env["PYTHONPATH"] = str(ROOT)
     return env
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
-
-
-def _stop(proc: subprocess.Popen[bytes]) -> None:
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGTERM)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=5)
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(proc.pid, signal.SIGKILL)
 
 
 def run_log(folder: Path) -> list[dict[str, object]]:
@@ -192,7 +172,7 @@ def test_b_a_connect_clients_run_log_equals_the_in_process_run(
                 time.sleep(0.2)
         got = run_log(log)
     finally:
-        _stop(server)
+        stop_process_group(server)
     assert with_args(got) == with_args(expected)
 
 
@@ -244,7 +224,7 @@ def test_c_fprime_gds_decodes_the_same_events(
     dictionary = tmp_path / "dict.json"
     assert main(["dict", str(topology), "-o", str(dictionary)]) == 0
     zmq = ["--zmq-transport", f"ipc://{tmp_path}/zin", f"ipc://{tmp_path}/zout"]
-    port = _free_port()
+    port = free_port()
     gds = _gds(tmp_path, port, dictionary, zmq)
     out = (tmp_path / "cli.out").open("w")
     cli: subprocess.Popen[bytes] | None = None
@@ -282,8 +262,8 @@ def test_c_fprime_gds_decodes_the_same_events(
             time.sleep(0.5)
     finally:
         if cli is not None:
-            _stop(cli)
-        _stop(gds)
+            stop_process_group(cli)
+        stop_process_group(gds)
         out.close()
     text = (tmp_path / "cli.out").read_text()
     assert cli_events(text) == seen(expected), text[-3000:]
