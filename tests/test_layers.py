@@ -1,8 +1,8 @@
-"""The layers of ``docs/design.md`` as an import contract over ``fprimepy/`` and ``components/``.
+"""The layers of ``docs/design.md`` as an import contract over ``fprimepy/`` (with ``components/``).
 
 Every import counts: at module level, under ``TYPE_CHECKING`` and inside functions. A layer is a
 package of ``fprimepy`` (``fprimepy.core``, ``fprimepy.spec``, ...), the façade ``fprimepy`` itself,
-or ``components`` (the on-board components). The rules:
+or ``fprimepy.components`` (the on-board components, ``components/`` in the repository). The rules:
 
 * the bottom layers import only what is listed for them in :data:`ONLY` (``core`` nothing of ours
   but ``errors``/``files``, ``logic`` nothing but ``errors``, ``spec``/``maps`` only ``logic``,
@@ -10,6 +10,8 @@ or ``components`` (the on-board components). The rules:
 * the rest never import what :data:`NEVER` lists (``gds``, ``sim``, ``fpp``, ``transport`` not
   each other nor the front end, solver and generator; on-board components not the ground system;
   library code not ``cli``);
+* the component library is imported as installed, ``fprimepy.components`` (``plain``: the
+  repository's ``components/`` folder is linked there and never imported by its own name);
 * outside ``cli``, whose verbs import lazily to start fast, the front end, solver, checker and
   generator are imported at module level, not hidden inside a function (:data:`HIDDEN`).
 
@@ -20,6 +22,7 @@ contract fails on any other violation, and on an exception that is no longer nee
 from __future__ import annotations
 
 import ast
+import os
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +40,7 @@ ONLY: dict[str, set[str]] = {
     "fprimepy.files": {"fprimepy.errors"},
     "fprimepy.core": _BASE,
     "fprimepy.logic": {"fprimepy.errors"},
+    "fprimepy.formats": _BASE | {"fprimepy.logic"},
     "fprimepy.spec": _BASE | {"fprimepy.logic"},
     "fprimepy.maps": _BASE | {"fprimepy.logic"},
     "fprimepy.synth": _BASE | {"fprimepy.logic"},
@@ -57,7 +61,7 @@ NEVER: dict[str, set[str]] = {
     # the generator writes deployments; it does not run them
     "fprimepy.codegen": set(_RUNTIME),
     # on-board components do not import the ground system
-    "components": {"fprimepy.gds", "fprimepy.console"},
+    "fprimepy.components": {"fprimepy.gds", "fprimepy.console"},
 }
 
 #: layers whose function-local import outside ``cli`` hides a pipeline edge
@@ -73,10 +77,6 @@ KNOWN: set[tuple[str, str, str]] = {
     ("fprimepy.sim.runner", "fprimepy.codegen", "never"),
     ("fprimepy.sim.runner", "fprimepy.spec", "never"),
     ("fprimepy.sim.runner", "fprimepy.spec", "hidden"),
-    ("fprimepy.sim.runner", "fprimepy.synth", "never"),
-    ("fprimepy.sim.runner", "fprimepy.synth", "hidden"),
-    ("fprimepy.sim.strategy_picture", "fprimepy.synth", "never"),
-    ("fprimepy.sim.strategy_picture", "fprimepy.synth", "hidden"),
     # issue #11: the generator imports spec/synth/verify/maps inside its functions (and types the
     # compiled spec as Any); the pipeline module is to carry these edges, typed
     ("fprimepy.codegen.generate", "fprimepy.maps", "hidden"),
@@ -84,9 +84,6 @@ KNOWN: set[tuple[str, str, str]] = {
     ("fprimepy.codegen.generate", "fprimepy.synth", "hidden"),
     ("fprimepy.codegen.generate", "fprimepy.verify", "hidden"),
     ("fprimepy.codegen.team", "fprimepy.spec", "hidden"),
-    # issue #11: the mission executor reads its strategy file with synth's reader; the `.aut` /
-    # JSON strategy format is to move to the formats home
-    ("components.mission.executor", "fprimepy.synth", "hidden"),
 }
 
 
@@ -95,7 +92,7 @@ class Violation:
     module: str
     line: int
     imported: str
-    rule: str  # "only", "never", "cli" or "hidden"
+    rule: str  # "only", "never", "cli", "hidden" or "plain" (the uninstalled name ``components``)
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -107,16 +104,24 @@ class Violation:
 
 def layer_of(module: str) -> str:
     parts = module.split(".")
-    if parts[0] == "components":
-        return "components"
     return ".".join(parts[:2])
+
+
+def _python_files(top: Path) -> list[Path]:
+    """The ``.py`` files under ``top``, through the ``fprimepy/components`` link to ``components/``."""
+    return sorted(
+        Path(folder, name)
+        for folder, _, names in os.walk(top, followlinks=True)
+        for name in names
+        if name.endswith(".py")
+    )
 
 
 def sources() -> dict[str, str]:
     """Every module of ``fprimepy/`` and ``components/`` by its dotted name."""
     found = {}
-    for top in ("fprimepy", "components"):
-        for path in sorted((ROOT / top).rglob("*.py")):
+    for top in ("fprimepy",):
+        for path in _python_files(ROOT / top):
             parts = list(path.relative_to(ROOT).with_suffix("").parts)
             if parts[-1] == "__init__":
                 parts = parts[:-1]
@@ -152,7 +157,7 @@ def _imports(
             yield from visit(child, inner)
 
     for imported, line, local in visit(ast.parse(source), False):
-        if imported.split(".")[0] in ("fprimepy", "components"):
+        if imported.split(".")[0] in ("fprimepy", "components"):  # plain ``components``: "only"
             yield imported, line, local
 
 
@@ -165,6 +170,8 @@ def violations(modules: Mapping[str, str], packages: set[str] | None = None) -> 
         here = layer_of(module)
         for target, line, local in _imports(module, source, module in packages, known):
             there = layer_of(target)
+            if target.split(".")[0] == "components":
+                found.append(Violation(module, line, target, "plain"))
             if there == here:
                 continue
             if there == _CLI:
@@ -181,8 +188,9 @@ def violations(modules: Mapping[str, str], packages: set[str] | None = None) -> 
 def _packages() -> set[str]:
     return {
         ".".join(p.parent.relative_to(ROOT).parts)
-        for top in ("fprimepy", "components")
-        for p in (ROOT / top).rglob("__init__.py")
+        for top in ("fprimepy",)
+        for p in _python_files(ROOT / top)
+        if p.name == "__init__.py"
     }
 
 
@@ -201,7 +209,9 @@ def test_every_known_exception_is_still_needed() -> None:
 
 
 def test_the_contract_sees_every_module() -> None:
-    assert {"fprimepy.core.component", "components.svc.sequencer", "fprimepy.cli"} <= set(MODULES)
+    assert {"fprimepy.core.component", "fprimepy.components.svc.sequencer", "fprimepy.cli"} <= set(
+        MODULES
+    )
     assert len(MODULES) > 150
 
 
@@ -216,7 +226,7 @@ def test_the_contract_sees_every_module() -> None:
     ],
 )
 def test_the_sequencer_importing_the_ground_system_breaks_the_contract(line: str) -> None:
-    name = "components.svc.sequencer"
+    name = "fprimepy.components.svc.sequencer"
     found = violations({name: MODULES[name] + "\n" + line + "\n"})
     assert [(v.module, layer_of(v.imported), v.rule) for v in found] == [
         (name, "fprimepy.gds", "never")
@@ -235,6 +245,8 @@ def test_the_sequencer_importing_the_ground_system_breaks_the_contract(line: str
         ("fprimepy.codegen.team", "from fprimepy.cli import main", "cli"),
         ("fprimepy.topology.build", "def f():\n    from fprimepy.core import clock", "none"),
         ("fprimepy.gds.session", "def f():\n    from fprimepy.spec import compile_path", "never"),
+        ("fprimepy.sim.runner", "from components.svc import PrmDb", "plain"),
+        ("fprimepy.components.mission.executor", "import components.mission.ports", "plain"),
     ],
 )
 def test_each_rule_is_checked(module: str, line: str, rule: str) -> None:

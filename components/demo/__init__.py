@@ -1,7 +1,7 @@
 """Demo components of the reference deployment ``topologies/ref.yaml``."""
 
-from components.demo.counter import Counter
-from components.demo.recorder import Recorder
-from components.demo.signal_gen import SignalGen, SignalType, Value
+from fprimepy.components.demo.counter import Counter
+from fprimepy.components.demo.recorder import Recorder
+from fprimepy.components.demo.signal_gen import SignalGen, SignalType, Value
 
 __all__ = ("Counter", "Recorder", "SignalGen", "SignalType", "Value")

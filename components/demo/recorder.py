@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from typing import Any
 
-from components.demo.signal_gen import Value
 from fprimepy import (
     F32,
     U32,
@@ -16,6 +15,7 @@ from fprimepy import (
     sync_input,
     telemetry,
 )
+from fprimepy.components.demo.signal_gen import Value
 from fprimepy.core.fw import Sched
 
 __all__ = ("Recorder",)

@@ -1,6 +1,6 @@
 """The mission control system (thesis chapter 3): global control, logic control, action execution."""
 
-from components.mission.actions import (
+from fprimepy.components.mission.actions import (
     Action,
     InterruptibleAction,
     MoveAction,
@@ -8,8 +8,8 @@ from components.mission.actions import (
     SyncAction,
     UninterruptibleAction,
 )
-from components.mission.control import Controller, EnvManager, SimManager, sensor_enum
-from components.mission.executor import Assumption, Executor, SignalRule
+from fprimepy.components.mission.control import Controller, EnvManager, SimManager, sensor_enum
+from fprimepy.components.mission.executor import Assumption, Executor, SignalRule
 
 __all__ = (
     "Action",

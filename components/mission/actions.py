@@ -27,7 +27,8 @@ from collections.abc import Awaitable
 from pathlib import Path
 from typing import Any, ClassVar
 
-from components.mission.ports import (
+from fprimepy import F32, PassiveComponent, Severity, String, event, guarded_input
+from fprimepy.components.mission.ports import (
     ACT_START,
     ACT_STARTED,
     ACT_STOP,
@@ -36,7 +37,6 @@ from components.mission.ports import (
     Move,
     Signal,
 )
-from fprimepy import F32, PassiveComponent, Severity, String, event, guarded_input
 
 __all__ = (
     "Action",

@@ -6,16 +6,6 @@ import enum
 from collections.abc import Sequence
 from typing import Any
 
-from components.mission.ports import (
-    CTRL_PAUSE,
-    CTRL_RESET,
-    CTRL_START,
-    Callback,
-    EnvSet,
-    ExeCtrl,
-    SimControl,
-    Wake,
-)
 from fprimepy import (
     F32,
     U32,
@@ -30,6 +20,16 @@ from fprimepy import (
     event,
     output,
     parameter,
+)
+from fprimepy.components.mission.ports import (
+    CTRL_PAUSE,
+    CTRL_RESET,
+    CTRL_START,
+    Callback,
+    EnvSet,
+    ExeCtrl,
+    SimControl,
+    Wake,
 )
 
 __all__ = ("Controller", "EnvManager", "SimManager", "sensor_enum")

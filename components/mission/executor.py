@@ -22,8 +22,21 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from components.mission import strategy as strat
-from components.mission.ports import (
+from fprimepy import (
+    U32,
+    ActiveComponent,
+    CmdResponse,
+    CommandError,
+    Severity,
+    String,
+    async_input,
+    command,
+    event,
+    output,
+    telemetry,
+)
+from fprimepy.components.mission import strategy as strat
+from fprimepy.components.mission.ports import (
     ACT_START,
     ACT_STARTED,
     ACT_STOP,
@@ -38,19 +51,6 @@ from components.mission.ports import (
     Move,
     Signal,
     Wake,
-)
-from fprimepy import (
-    U32,
-    ActiveComponent,
-    CmdResponse,
-    CommandError,
-    Severity,
-    String,
-    async_input,
-    command,
-    event,
-    output,
-    telemetry,
 )
 from fprimepy.logic import Automaton, Formula
 from fprimepy.logic.formula import evaluate
@@ -161,7 +161,7 @@ class Executor(ActiveComponent):
             self.aut = self._load(self.strategy_path)
 
     def _load(self, path: str) -> Automaton:
-        from fprimepy.synth.formats import read_automaton
+        from fprimepy.formats import read_automaton
 
         return read_automaton(Path(path), env_vars=self.sensor_names or None, sys_vars=None)
 

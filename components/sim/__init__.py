@@ -1,6 +1,6 @@
 """Components of the built-in simulator: Start, Move, the actions and the robots' stepping."""
 
-from components.sim.actions import (
+from fprimepy.components.sim.actions import (
     BEHAVIOURS,
     Behaviour,
     SimInterruptibleAction,
@@ -8,8 +8,8 @@ from components.sim.actions import (
     SimUninterruptibleAction,
     make_behaviour,
 )
-from components.sim.motion import SimMove, SimStart
-from components.sim.robot import SimRobot
+from fprimepy.components.sim.motion import SimMove, SimStart
+from fprimepy.components.sim.robot import SimRobot
 
 __all__ = (
     "BEHAVIOURS",

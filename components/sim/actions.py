@@ -24,9 +24,14 @@ import asyncio
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
-from components.mission import Action, InterruptibleAction, SyncAction, UninterruptibleAction
-from components.mission.ports import ACT_STOP
 from fprimepy import Severity, String, event
+from fprimepy.components.mission import (
+    Action,
+    InterruptibleAction,
+    SyncAction,
+    UninterruptibleAction,
+)
+from fprimepy.components.mission.ports import ACT_STOP
 from fprimepy.sim import Quadrotor, Vehicle, World
 
 __all__ = (

@@ -8,7 +8,7 @@ from __future__ import annotations
 import asyncio
 from typing import Any
 
-from components.mission import MoveAction, StartAction
+from fprimepy.components.mission import MoveAction, StartAction
 from fprimepy.sim import Quadrotor, World
 
 __all__ = ("SimMove", "SimStart")

@@ -22,9 +22,9 @@ class SimRobot(PassiveComponent):
     X = telemetry(F32, id=0, update="on_change", description="east (map units)")
     Y = telemetry(F32, id=1, update="on_change", description="north (map units)")
     Altitude = telemetry(F32, id=2, update="on_change", description="height above ground (m)")
-    Piece = telemetry(String[40], id=3, update="on_change", description="the piece under the robot")  # type: ignore[misc]
-    Regions = telemetry(String[100], id=4, update="on_change", description="its regions")  # type: ignore[misc]
-    ActiveActions = telemetry(String[200], id=5, update="on_change")  # type: ignore[misc]
+    Piece = telemetry(String[40], id=3, update="on_change", description="the piece under the robot")
+    Regions = telemetry(String[100], id=4, update="on_change", description="its regions")
+    ActiveActions = telemetry(String[200], id=5, update="on_change")
 
     def __init__(
         self,

@@ -164,7 +164,7 @@ def run(args: argparse.Namespace) -> int:
         if not report.ok:
             return EXIT_FAILURE
     if args.output:
-        from fprimepy.synth.formats import write_automaton
+        from fprimepy.formats import write_automaton
 
         write_automaton(automaton, args.output, format=_format_of(args))
         console.print(f"strategy written to {args.output}")

@@ -73,7 +73,7 @@ def _handle(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from fprimepy.cli._semantics import semantics_for
-    from fprimepy.synth.formats import read_automaton
+    from fprimepy.formats import read_automaton
     from fprimepy.verify import DEFAULT_LIMIT, verify
 
     files = [Path(f) for f in args.files]

@@ -103,8 +103,8 @@ def check_folder(folder: Path) -> Manifest | None:
 def _strategy(
     compiled: Any, config: Path, spec_path: Path, semantics: Semantics, verify: bool
 ) -> tuple[Automaton, bool]:
+    from fprimepy.formats import read_automaton
     from fprimepy.synth import solve
-    from fprimepy.synth.formats import read_automaton
 
     aut_path = config / "strategy.json"
     sources = [
@@ -144,7 +144,7 @@ def _with_encoding(aut: Automaton, encoding: Any) -> Automaton:
 def _mission_files(
     compiled: Any, aut: Automaton, m: MissionModel, spec_path: Path
 ) -> dict[str, str]:
-    from fprimepy.synth.formats import to_aut_text, to_json
+    from fprimepy.formats import to_aut_text, to_json
 
     project = compiled.project
     game = compiled.game

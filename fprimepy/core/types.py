@@ -70,11 +70,15 @@ F32 = Annotated[float, FwType("F32", ">f")]
 F64 = Annotated[float, FwType("F64", ">d")]
 
 
-class String:
-    """``String[40]``: an F Prime ``string size 40``."""
+class _Sized(type):
+    """``String[40]`` as a value (``telemetry(String[40])``), which type checkers read here too."""
 
-    def __class_getitem__(cls, size: int) -> Any:
+    def __getitem__(cls, size: int) -> Any:
         return Annotated[str, MaxLen(size), FwType("string", "", size)]
+
+
+class String(metaclass=_Sized):
+    """``String[40]``: an F Prime ``string size 40``; ``str`` to mypy with ``fprimepy.mypy_plugin``."""
 
 
 _PLAIN: dict[Any, FwType] = {
@@ -166,5 +170,5 @@ def module_path(cls: type) -> tuple[str, ...]:
 
 
 def qualified_type_name(cls: type) -> str:
-    """``module_path(cls)`` and the class name, dotted (``components.demo.SignalType``)."""
+    """``module_path(cls)`` and the class name, dotted (``fprimepy.components.demo.SignalType``)."""
     return ".".join((*module_path(cls), cls.__name__))

@@ -26,7 +26,7 @@ class PortCatalog:
     serial: dict[type[Port], str] = field(default_factory=dict)
 
     def ref(self, port_type: type[Port]) -> str:
-        """How a port instance names its type: ``Fw.Cmd``, ``components.demo.Value`` or ``serial``."""
+        """How a port instance names its type: ``Fw.Cmd``, ``fprimepy.components.demo.Value`` or ``serial``."""
         if port_type in FRAMEWORK_PORTS:
             return qualified(FRAMEWORK_PORTS[port_type])
         if port_type in self.serial:

@@ -1,8 +1,8 @@
 """Where each Python class lives in FPP: a module path from its Python package, and a unique name.
 
 A class defined in ``components/svc/dispatcher.py`` and exported by ``components/svc/__init__.py``
-lives in FPP module ``components.svc`` (the package that exports it); one that its package does not
-export keeps its module's path (``components.mission.ports``). F Prime's own classes map to their
+lives in FPP module ``fprimepy.components.svc`` (the package that exports it); one that its package does not
+export keeps its module's path (``fprimepy.components.mission.ports``). F Prime's own classes map to their
 ``Fw`` / ``Svc`` names.
 """
 

@@ -4,7 +4,7 @@ Formulas (:mod:`fprimepy.logic.formula`), the GR(1) game (:mod:`fprimepy.logic.g
 strategy automata (:mod:`fprimepy.logic.automaton`). This package depends on nothing else in fprimepy.
 """
 
-from fprimepy.logic.automaton import Automaton, AutState
+from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 from fprimepy.logic.formula import (
     FALSE,
     TRUE,
@@ -31,6 +31,7 @@ __all__ = (
     "Automaton",
     "Conjunct",
     "Const",
+    "CounterAutState",
     "Formula",
     "GR1Game",
     "Iff",

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import StateId, VarName
 
-__all__ = ("AutState", "Automaton")
+__all__ = ("AutState", "Automaton", "CounterAutState")
 
 
 @dataclass(frozen=True)
@@ -29,6 +29,17 @@ class AutState:
         if var in self.inputs:
             return self.inputs[var]
         return self.outputs[var]
+
+
+@dataclass(frozen=True)
+class CounterAutState(AutState):
+    """A state of an environment counterstrategy.
+
+    ``rank`` is the system goal ``j`` the environment prevents (``-1`` before one is chosen) and
+    ``env_goal`` the environment goal ``i`` it pursues.
+    """
+
+    env_goal: int = 0
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """The built-in simulator inside ``fprimepy run``: on each node of a distributed team, or in one process.
 
 ``fprimepy generate TEAM -d DIR --nodes`` writes ``DIR/distributed.yaml`` with every robot's Start,
-Move and action components replaced by the simulator's (``components.sim``, as ``fprimepy demo``
+Move and action components replaced by the simulator's (``fprimepy.components.sim``, as ``fprimepy demo``
 does; ``--real-world`` keeps the generated ones, your code) and copies the scenario to
 ``DIR/scenario.yaml``. When ``fprimepy run`` builds such a deployment (``--node NAME``, or all of it
 in one process), :func:`live_simulation`

@@ -4,7 +4,7 @@
 configuration and strategy), builds the :class:`~fprimepy.sim.World` with one vehicle per robot at
 the place its strategy starts, and writes ``simulation.yaml`` beside ``topology.yaml``: the same
 topology with the Start, Move and action components replaced by the simulator's
-(``components.sim``) and one stepping component ``<robot>Sim`` per robot. The world reaches the
+(``fprimepy.components.sim``) and one stepping component ``<robot>Sim`` per robot. The world reaches the
 components as init arguments (``Deployment(overrides=...)``). The pieces are public for the nodes of
 a distributed deployment (:mod:`fprimepy.sim.live`): :func:`use_simulator` swaps the classes in a
 topology's data, :func:`build_world` and :func:`robot_overrides` give the components their world.
@@ -60,9 +60,9 @@ DEFAULT_BEHAVIOURS: dict[str, Any] = {
     "alarm": "alarm",
 }
 _KIND_CLASS = {
-    "sync": "components.sim.SimSyncAction",
-    "async_interruptible": "components.sim.SimInterruptibleAction",
-    "async_uninterruptible": "components.sim.SimUninterruptibleAction",
+    "sync": "fprimepy.components.sim.SimSyncAction",
+    "async_interruptible": "fprimepy.components.sim.SimInterruptibleAction",
+    "async_uninterruptible": "fprimepy.components.sim.SimUninterruptibleAction",
 }
 #: events marked on the map where the robot was when they happened
 _MARKED = {
@@ -133,8 +133,8 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
     Raises:
         InputError: if ``folder`` is not a generated deployment, or a mission has no map.
     """
+    from fprimepy.formats import read_automaton
     from fprimepy.spec import compile_path
-    from fprimepy.synth.formats import read_automaton
 
     manifest = _manifest(folder)
     robots = []
@@ -174,7 +174,7 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
 
 def _initial_state(aut: Automaton, sensed: dict[str, bool]) -> int | None:
     """The state the executor starts in: the lowest-numbered initial state matching the sensors
-    (as ``components.mission.strategy.initial_state``)."""
+    (as ``fprimepy.components.mission.strategy.initial_state``)."""
     for sid in sorted(aut.initial or tuple(aut.states)):
         inputs = aut.states[sid].inputs
         if all(
@@ -263,19 +263,19 @@ def check_scenario(scenario: Scenario, robots: Sequence[RobotInfo]) -> None:
 
 def use_simulator(instances: dict[str, Any], robots: Sequence[RobotInfo]) -> None:
     """Change a generated topology's ``instances`` (its parsed YAML) in place: each robot's Start,
-    Move and action components become the simulator's (``components.sim``), and its stepping
+    Move and action components become the simulator's (``fprimepy.components.sim``), and its stepping
     component ``<robot>Sim`` is added. Each keeps its ``init`` (``mission`` names the robot, and so
     the vehicle it drives); the world comes when the deployment is built (:func:`robot_overrides`).
     """
     for robot in robots:
         p = robot.prefix
-        instances[f"{p}Start"]["class"] = "components.sim.SimStart"
-        instances[f"{p}Move"]["class"] = "components.sim.SimMove"
+        instances[f"{p}Start"]["class"] = "fprimepy.components.sim.SimStart"
+        instances[f"{p}Move"]["class"] = "fprimepy.components.sim.SimMove"
         for action, kind in robot.actions:
             instances[f"{p}_{action}"]["class"] = _KIND_CLASS[kind]
         base = int(instances[f"{p}Controller"]["base_id"])
         sim: dict[str, Any] = {
-            "class": "components.sim.SimRobot",
+            "class": "fprimepy.components.sim.SimRobot",
             "base_id": base + 0x800,
             "init": {"mission": robot.title},
         }

@@ -21,8 +21,8 @@ def write_strategy_pictures(
 
     ``region_points`` (piece -> its point on the map) places each state near its region.
     """
+    from fprimepy.formats import to_dot
     from fprimepy.sim.render import render_strategy
-    from fprimepy.synth.formats import to_dot
 
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)

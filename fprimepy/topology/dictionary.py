@@ -497,7 +497,7 @@ def _annotation_of(
     if name in _PRIMITIVES:
         return _PRIMITIVES[name]
     if name == "string" or t.get("kind") == "string":
-        return String.__class_getitem__(int(t.get("size", 80)))
+        return String[int(t.get("size", 80))]
     if name in cache:
         return cache[name]
     d = defs.get(name)

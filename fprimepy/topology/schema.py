@@ -4,8 +4,8 @@
 
     topology: Ref
     instances:
-      cmdDisp:   {class: components.svc.CommandDispatcher, base_id: 0x100, queue_size: 32}
-      blinker:   {class: components.demo.Blinker, base_id: 0x200, init: {period: 0.5}}
+      cmdDisp:   {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100, queue_size: 32}
+      blinker:   {class: fprimepy.components.demo.Blinker, base_id: 0x200, init: {period: 0.5}}
     connections:
       - rateGroupDriver.cycleOut[0] -> rateGroup1.CycleIn
     patterns:

@@ -25,7 +25,7 @@ def test_check_prints_the_summary_and_exits_zero(
     monkeypatch.setenv("COLUMNS", "160")
     assert main(["check", str(REF)]) == 0
     out = capsys.readouterr().out
-    assert "signalGen" in out and "components.demo.SignalGen" in out
+    assert "signalGen" in out and "fprimepy.components.demo.SignalGen" in out
     assert "11 instances, 57 connections" in out
 
 

@@ -44,7 +44,7 @@ def test_services_become_fprime_components_at_the_topologys_names_and_ids(
         ("timeSource", "Svc.PosixTime", "0x0500"),
         ("rateDriver", "Svc.RateGroupDriver", "0x0600"),
         ("rateGroup1", "Svc.ActiveRateGroup", "0x0700"),
-        ("counter", "components.demo.Counter", "0x1200"),
+        ("counter", "fprimepy.components.demo.Counter", "0x1200"),
         ("comm", "Drv.TcpClient", None),
         ("downlink", "Svc.Framer", None),
         ("uplink", "Svc.Deframer", None),
@@ -66,20 +66,20 @@ def test_user_components_get_a_skeleton_with_every_handler_answering_commands(
 ) -> None:
     project = fprime_project(load_topology(REF), framework, tmp_path)
     assert set(project.skeletons) == {
-        "components/demo/SignalGen",
-        "components/demo/Recorder",
-        "components/demo/Counter",
+        "fprimepy/components/demo/SignalGen",
+        "fprimepy/components/demo/Recorder",
+        "fprimepy/components/demo/Counter",
     }
     write_project(project, tmp_path)
-    hpp = _text(tmp_path, "components/demo/SignalGen/SignalGen.hpp")
+    hpp = _text(tmp_path, "fprimepy/components/demo/SignalGen/SignalGen.hpp")
     assert "void schedIn_handler(FwIndexType portNum, U32 context) override;" in hpp
     assert (
         "void SignalGen_Settings_cmdHandler(FwOpcodeType opCode, U32 cmdSeq, F32 frequency, "
-        "F32 amplitude, components::demo::SignalType type) override;" in hpp
+        "F32 amplitude, fprimepy::components::demo::SignalType type) override;" in hpp
     )
-    cpp = _text(tmp_path, "components/demo/SignalGen/SignalGen.cpp")
+    cpp = _text(tmp_path, "fprimepy/components/demo/SignalGen/SignalGen.cpp")
     assert cpp.count("Fw::CmdResponse::OK") == 2
-    fpp = _text(tmp_path, "components/demo/Counter/Counter.fpp")
+    fpp = _text(tmp_path, "fprimepy/components/demo/Counter/Counter.fpp")
     assert "guarded command Counter_Set(value: U32) opcode 0x2" in fpp
     assert " every {" not in fpp  # FPP 2.2 (F Prime v3.5) has no throttle intervals
 
@@ -87,7 +87,7 @@ def test_user_components_get_a_skeleton_with_every_handler_answering_commands(
 def test_regeneration_keeps_skeletons_and_user_sections(framework: Path, tmp_path: Path) -> None:
     project = fprime_project(load_topology(REF), framework, tmp_path)
     write_project(project, tmp_path)
-    skeleton = tmp_path / "components/demo/Counter/Counter.cpp"
+    skeleton = tmp_path / "fprimepy/components/demo/Counter/Counter.cpp"
     skeleton.write_text("// mine\n", encoding="utf-8")
     _written, kept = write_project(project, tmp_path)
     assert kept == 6 and skeleton.read_text(encoding="utf-8") == "// mine\n"

@@ -64,7 +64,11 @@ def test_a_bad_topology_exits_two_and_writes_nothing(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text(REF.read_text().replace("components.demo.Counter", "components.demo.Countr"))
+    bad.write_text(
+        REF.read_text().replace(
+            "fprimepy.components.demo.Counter", "fprimepy.components.demo.Countr"
+        )
+    )
     out = tmp_path / "fpp"
     assert (
         main(["fpp", "export", str(bad), "-o", str(out), "--dictionary", str(tmp_path / "d.json")])

@@ -90,7 +90,12 @@ def test_dictionary_entries_carry_kinds_severities_and_defaults(
     params = {p["name"]: p for p in ref_dictionary["parameters"]}
     assert params["signalGen.FREQUENCY"]["default"] == 0.5
     types = {t["qualifiedName"] for t in ref_dictionary["typeDefinitions"]}
-    assert {"components.demo.SignalType", "ComCfg.Apid", "TimeBase", "FwOpcodeType"} <= types
+    assert {
+        "fprimepy.components.demo.SignalType",
+        "ComCfg.Apid",
+        "TimeBase",
+        "FwOpcodeType",
+    } <= types
     assert ref_dictionary["metadata"]["deploymentName"] == "Ref"
 
 

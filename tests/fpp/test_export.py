@@ -126,7 +126,7 @@ def test_golden_types_and_ports(probes: Topology) -> None:
 
 
 def test_reference_component_lines_carry_the_runtime_numbers(ref_topology: Topology) -> None:
-    counter = export_topology(ref_topology).text("components/demo/Counter.fpp")
+    counter = export_topology(ref_topology).text("fprimepy/components/demo/Counter.fpp")
     assert "    passive component Counter {\n" in counter
     assert "      guarded command Counter_Set(value: U32) opcode 0x2\n" in counter
     assert (
@@ -140,11 +140,14 @@ def test_reference_component_lines_carry_the_runtime_numbers(ref_topology: Topol
 def test_instances_carry_base_ids_queue_sizes_and_priorities(ref_topology: Topology) -> None:
     instances = export_topology(ref_topology).text("instances.fpp").splitlines()
     assert (
-        "instance cmdDisp: components.svc.CommandDispatcher base id 0x0100 queue size 64 priority 10"
+        "instance cmdDisp: fprimepy.components.svc.CommandDispatcher base id 0x0100 queue size 64 priority 10"
         in instances
     )
-    assert "instance recorder: components.demo.Recorder base id 0x1100 queue size 64" in instances
-    assert "instance counter: components.demo.Counter base id 0x1200" in instances
+    assert (
+        "instance recorder: fprimepy.components.demo.Recorder base id 0x1100 queue size 64"
+        in instances
+    )
+    assert "instance counter: fprimepy.components.demo.Counter base id 0x1200" in instances
 
 
 def test_topology_keeps_the_runtime_port_indices(ref_topology: Topology) -> None:
@@ -164,19 +167,20 @@ def test_fpp_check_errors_come_back_with_file_and_line(
 ) -> None:
     export = export_topology(ref_topology)
     folder = export.write(tmp_path / "broken")
-    counter = folder / "components/demo/Counter.fpp"
+    counter = folder / "fprimepy/components/demo/Counter.fpp"
     text = counter.read_text().replace("opcode 0x2", "opcode 0x1")
     counter.write_text(text)
     result = fpp_check(folder, export.fpp_paths)
     assert not result.ok
     (first,) = result.diagnostics
     lines = text.splitlines()
-    step = 1 + lines.index("      param STEP: U32 default 1 id 0x0 set opcode 0x0 save opcode 0x1")
+    step = 1 + next(i for i, line in enumerate(lines) if "param STEP: U32" in line)
     command = 1 + next(i for i, line in enumerate(lines) if "command Counter_Set" in line)
-    assert (first.file, first.line, first.col) == (str(counter), step, 7)
+    column = 1 + lines[step - 1].index("param")
+    assert (first.file, first.line, first.col) == (str(counter), step, column)
     assert first.message == "duplicate opcode value (1 dec, 1 hex)"
-    assert first.notes == ("previous occurrence is here:", f"{counter}:{command}:7")
-    assert str(first) == f"{counter}:{step}:7: duplicate opcode value (1 dec, 1 hex)"
+    assert first.notes == ("previous occurrence is here:", f"{counter}:{command}:{column}")
+    assert str(first) == f"{counter}:{step}:{column}: duplicate opcode value (1 dec, 1 hex)"
 
 
 def test_tool_output_with_several_errors_and_no_location_parses() -> None:
@@ -234,7 +238,8 @@ def test_an_export_renders_as_a_table_of_its_files(probes: Topology) -> None:
     lines = console.file.getvalue().splitlines()  # type: ignore[attr-defined]
     probe = export.text("tests/fpp/sample_components/Probe.fpp").count("\n")
     assert lines[0].rstrip() == "FPP export of Probes"
-    assert f"│ tests/fpp/sample_components/Probe.fpp │ {probe:>5} │" in lines
+    widest = max(len(f.path) for f in export.files)
+    assert f"│ {'tests/fpp/sample_components/Probe.fpp':<{widest}} │ {probe:>5} │" in lines
     assert lines[-2:] == [
         "serial port type: tests.fpp.sample_components.Blob: typing.Any is not an F Prime",
         "serializable type",

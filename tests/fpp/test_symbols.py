@@ -6,7 +6,7 @@ import enum
 
 import pytest
 
-from components.demo import SignalGen, SignalType
+from fprimepy.components.demo import SignalGen, SignalType
 from fprimepy.core.fw import CmdResponse, Log, Sched
 from fprimepy.errors import InputError
 from fprimepy.fpp.symbols import Symbols, module_path
@@ -14,8 +14,8 @@ from tests.fpp.sample_components import Reading
 
 
 def test_a_class_its_package_exports_lives_in_the_package_module() -> None:
-    assert SignalGen.__module__ == "components.demo.signal_gen"
-    assert module_path(SignalGen) == ("components", "demo")
+    assert SignalGen.__module__ == "fprimepy.components.demo.signal_gen"
+    assert module_path(SignalGen) == ("fprimepy", "components", "demo")
 
 
 def test_a_class_its_package_does_not_export_keeps_its_module_path() -> None:
@@ -29,7 +29,7 @@ def test_framework_classes_have_their_f_prime_names() -> None:
     assert symbols.name(Sched, "port type") == ("Svc", "Sched")
     assert symbols.enum(CmdResponse) == "Fw.CmdResponse"
     assert symbols.enums == {}
-    assert symbols.enum(SignalType) == "components.demo.SignalType"
+    assert symbols.enum(SignalType) == "fprimepy.components.demo.SignalType"
 
 
 def test_two_classes_with_one_fpp_name_are_refused() -> None:

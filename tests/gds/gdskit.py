@@ -19,13 +19,13 @@ REF = ROOT / "topologies" / "ref.yaml"
 SEQUENCER_TOPOLOGY = """\
 topology: SeqRef
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x0100, queue_size: 64}
-  eventLogger: {class: components.svc.EventLogger,       base_id: 0x0200, queue_size: 256}
-  tlmStore:    {class: components.svc.TelemetryStore,    base_id: 0x0300}
-  prmDb:       {class: components.svc.PrmDb,             base_id: 0x0400}
-  timeSource:  {class: components.svc.TimeSource,        base_id: 0x0500}
-  cmdSeq:      {class: components.svc.CmdSequencer,      base_id: 0x0600}
-  counter:     {class: components.demo.Counter,          base_id: 0x1200}
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x0100, queue_size: 64}
+  eventLogger: {class: fprimepy.components.svc.EventLogger,       base_id: 0x0200, queue_size: 256}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore,    base_id: 0x0300}
+  prmDb:       {class: fprimepy.components.svc.PrmDb,             base_id: 0x0400}
+  timeSource:  {class: fprimepy.components.svc.TimeSource,        base_id: 0x0500}
+  cmdSeq:      {class: fprimepy.components.svc.CmdSequencer,      base_id: 0x0600}
+  counter:     {class: fprimepy.components.demo.Counter,          base_id: 0x1200}
 connections:
   - cmdSeq.comCmdOut -> cmdDisp.seqCmdBuff[0]
   - cmdDisp.seqCmdStatus[0] -> cmdSeq.cmdResponseIn

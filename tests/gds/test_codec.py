@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from components.demo import SignalType
 from fprimepy import F32, I8, U8, U32, EventRecord, Severity, String, Time, TlmRecord
+from fprimepy.components.demo import SignalType
 from fprimepy.gds.codec import (
     convert_argument,
     decode_event,

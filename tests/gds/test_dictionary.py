@@ -34,11 +34,11 @@ def test_json_has_fpp_to_dict_shape_with_framework_types(ref_dict: Dictionary) -
     settings = next(c for c in data["commands"] if c["name"] == "signalGen.SignalGen_Settings")
     assert settings["formalParams"][2] == {
         "name": "type",
-        "type": {"name": "components.demo.SignalType", "kind": "qualifiedIdentifier"},
+        "type": {"name": "fprimepy.components.demo.SignalType", "kind": "qualifiedIdentifier"},
         "ref": False,
     }
     types = {t["qualifiedName"]: t for t in data["typeDefinitions"]}
-    assert types["components.demo.SignalType"]["enumeratedConstants"][1] == {
+    assert types["fprimepy.components.demo.SignalType"]["enumeratedConstants"][1] == {
         "name": "SQUARE",
         "value": 1,
     }
@@ -86,7 +86,11 @@ def test_dict_cli_on_a_bad_topology_exits_two_and_writes_nothing(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text(REF.read_text().replace("components.demo.Counter", "components.demo.Countr"))
+    bad.write_text(
+        REF.read_text().replace(
+            "fprimepy.components.demo.Counter", "fprimepy.components.demo.Countr"
+        )
+    )
     out = tmp_path / "dict.json"
     assert main(["dict", str(bad), "-o", str(out)]) == 2
     assert "did you mean 'Counter'?" in capsys.readouterr().err

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from components.mission import InterruptibleAction, SyncAction
+from fprimepy.components.mission import InterruptibleAction, SyncAction
 from fprimepy.logic import Automaton, AutState, RegionEncoding
 
 
@@ -61,18 +61,18 @@ TOPOLOGY = """\
 topology: Patrol
 clock: virtual
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x100}
-  eventLogger: {class: components.svc.EventLogger, base_id: 0x200, queue_size: 1000}
-  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x300}
-  prmDb:       {class: components.svc.PrmDb, base_id: 0x400}
-  simManager:  {class: components.mission.SimManager, base_id: 0x500}
-  envManager:  {class: components.mission.EnvManager, base_id: 0x600, init: {sensors: [enemy]}}
-  controller:  {class: components.mission.Controller, base_id: 0x700, init: {mission: Patrol}}
-  executor:    {class: components.mission.Executor, base_id: 0x800, queue_size: 64,
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100}
+  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x200, queue_size: 1000}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore, base_id: 0x300}
+  prmDb:       {class: fprimepy.components.svc.PrmDb, base_id: 0x400}
+  simManager:  {class: fprimepy.components.mission.SimManager, base_id: 0x500}
+  envManager:  {class: fprimepy.components.mission.EnvManager, base_id: 0x600, init: {sensors: [enemy]}}
+  controller:  {class: fprimepy.components.mission.Controller, base_id: 0x700, init: {mission: Patrol}}
+  executor:    {class: fprimepy.components.mission.Executor, base_id: 0x800, queue_size: 64,
                 init: {mission: Patrol, spec: specs/patrol.txt, sensors: [enemy], actions: [alarm, photo],
                        region_names: {r1: [left], r2: [right]}}}
-  start:       {class: components.mission.StartAction, base_id: 0x900, init: {mission: Patrol, duration: 2.0}}
-  move:        {class: components.mission.MoveAction, base_id: 0xA00, init: {mission: Patrol, travel_time: 5.0, region: r1}}
+  start:       {class: fprimepy.components.mission.StartAction, base_id: 0x900, init: {mission: Patrol, duration: 2.0}}
+  move:        {class: fprimepy.components.mission.MoveAction, base_id: 0xA00, init: {mission: Patrol, travel_time: 5.0, region: r1}}
   alarm:       {class: tests.mission.parts.Alarm, base_id: 0xB00, init: {mission: Patrol, action: alarm}}
   photo:       {class: tests.mission.parts.Photo, base_id: 0xC00, init: {mission: Patrol, action: photo}}
 connections:

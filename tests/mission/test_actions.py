@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from components.mission import (
+from fprimepy.components.mission import (
     InterruptibleAction,
     MoveAction,
     StartAction,
     SyncAction,
     UninterruptibleAction,
 )
-from components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED
+from fprimepy.components.mission.ports import ACT_START, ACT_STARTED, ACT_STOP, ACT_STOPPED
 from fprimepy.testing import ComponentHarness
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from components.mission import Assumption
 from fprimepy import CmdResponse, EventRecord
+from fprimepy.components.mission import Assumption
 from fprimepy.logic import Implies, Next, Not, Var
 from fprimepy.topology import Deployment, load_topology
 from tests.mission.parts import TOPOLOGY, patrol

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from fprimepy import CmdResponse
+from fprimepy.formats import write_automaton
 from fprimepy.logic import Automaton, AutState
-from fprimepy.synth.formats import write_automaton
 from tests.mission.parts import patrol
 from tests.mission.test_executor import deployment
 

@@ -4,7 +4,12 @@ from __future__ import annotations
 
 import random
 
-from components.mission.strategy import closest_state, initial_state, next_state, transition_actions
+from fprimepy.components.mission.strategy import (
+    closest_state,
+    initial_state,
+    next_state,
+    transition_actions,
+)
 from tests.mission.parts import patrol
 
 

@@ -78,7 +78,7 @@ def test_the_ground_decoder_names_an_event_argument_of_value_zero(
 
 
 def test_the_transport_codec_carries_the_zero_member(dictionary: Dictionary) -> None:
-    from components.mission.ports import EnvSet
+    from fprimepy.components.mission.ports import EnvSet
 
     sensor = _sensor(dictionary)
     codec = PortCodec(EnvSet)

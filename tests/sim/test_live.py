@@ -36,12 +36,12 @@ def instances(folder: Path) -> dict[str, dict[str, object]]:
 
 def test_nodes_get_the_simulators_robots_and_the_scenario_beside_the_team(team: Path) -> None:
     split = instances(team)
-    assert split["resCarStart"]["class"] == "components.sim.SimStart"
-    assert split["resCarMove"]["class"] == "components.sim.SimMove"
-    assert split["resCar_any_region"]["class"] == "components.sim.SimUninterruptibleAction"
-    assert split["resCap_take_photo"]["class"] == "components.sim.SimSyncAction"
+    assert split["resCarStart"]["class"] == "fprimepy.components.sim.SimStart"
+    assert split["resCarMove"]["class"] == "fprimepy.components.sim.SimMove"
+    assert split["resCar_any_region"]["class"] == "fprimepy.components.sim.SimUninterruptibleAction"
+    assert split["resCap_take_photo"]["class"] == "fprimepy.components.sim.SimSyncAction"
     assert split["resCarSim"] == {
-        "class": "components.sim.SimRobot",
+        "class": "fprimepy.components.sim.SimRobot",
         "base_id": 0x11800,
         "init": {"mission": "ResCar"},
         "node": "rescar",
@@ -65,7 +65,7 @@ def test_real_world_keeps_the_generated_components_and_drops_the_scenario(
     argv = ["generate", str(TEAM), "-d", str(folder), "--nodes", "--real-world", "--no-verify"]
     assert main(argv) == 0
     split = instances(folder)
-    assert split["resCarStart"]["class"] == "components.mission.StartAction"
+    assert split["resCarStart"]["class"] == "fprimepy.components.mission.StartAction"
     assert split["resCar_any_region"]["class"] == "rescar.actions.any_region.AnyRegion"
     assert "resCarSim" not in split
     assert not (folder / "scenario.yaml").exists()  # the earlier copy would play here

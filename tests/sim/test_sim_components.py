@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from components.sim import SimSyncAction, SimUninterruptibleAction, make_behaviour
+from fprimepy.components.sim import SimSyncAction, SimUninterruptibleAction, make_behaviour
 from fprimepy.errors import InputError
 from fprimepy.sim import GroundVehicle, World
 from fprimepy.sim.demos import SPECS

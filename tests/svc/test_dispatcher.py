@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import asyncio
 
-from components.svc import CommandDispatcher
 from fprimepy import CmdResponse
+from fprimepy.components.svc import CommandDispatcher
 from fprimepy.testing import ComponentHarness
 
 

@@ -8,14 +8,14 @@ from pathlib import Path
 
 import pytest
 
-from components.svc.prmdb import (
+from fprimepy import CmdResponse, ParamValid
+from fprimepy.components.svc.prmdb import (
     ParameterFileError,
     PrmDb,
     decode_parameters,
     encode_parameters,
     write_parameter_file,
 )
-from fprimepy import CmdResponse, ParamValid
 from fprimepy.testing import ComponentHarness
 
 

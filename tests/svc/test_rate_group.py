@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from components.svc import RateGroup
+from fprimepy.components.svc import RateGroup
 from fprimepy.testing import ComponentHarness
 
 

@@ -8,7 +8,7 @@ import pytest
 from synth_helpers import CORPUS
 
 from fprimepy.cli import main
-from fprimepy.synth.formats import read_automaton
+from fprimepy.formats import read_automaton
 
 GRID = CORPUS / "grid_4x4_k2.slugsin"
 UNREAL = CORPUS / "grid_4x4_k2_unreal.slugsin"

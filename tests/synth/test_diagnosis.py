@@ -9,6 +9,7 @@ from collections.abc import Callable, Iterator
 import pytest
 from rich.console import Console
 
+from fprimepy.formats import CounterAutState, to_aut_text
 from fprimepy.logic import (
     TRUE,
     And,
@@ -24,7 +25,6 @@ from fprimepy.logic import (
 )
 from fprimepy.synth import solve
 from fprimepy.synth.diagnosis import counterstrategy, diagnose, explain
-from fprimepy.synth.formats import CounterAutState, to_aut_text
 
 fire, alarm = Var("fire"), Var("alarm")
 

@@ -8,8 +8,7 @@ from pathlib import Path
 import pytest
 
 from fprimepy.errors import InputError
-from fprimepy.logic import Automaton, AutState, RegionEncoding
-from fprimepy.synth.formats import (
+from fprimepy.formats import (
     INITIAL_BY_VALUATION,
     CounterAutState,
     from_json,
@@ -21,6 +20,7 @@ from fprimepy.synth.formats import (
     to_json,
     write_automaton,
 )
+from fprimepy.logic import Automaton, AutState, RegionEncoding
 
 DATA = Path(__file__).parent.parent / "data" / "aut"
 ENC = RegionEncoding(("r1", "r2", "r3", "r4"), ("bit0", "bit1"))

@@ -7,9 +7,9 @@ from typing import Any
 
 import pytest
 
-from components.demo import Counter, Recorder, SignalGen, SignalType
-from components.svc import RateGroupDriver
 from fprimepy import CmdResponse
+from fprimepy.components.demo import Counter, Recorder, SignalGen, SignalType
+from fprimepy.components.svc import RateGroupDriver
 from fprimepy.testing import ComponentHarness
 
 

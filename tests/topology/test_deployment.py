@@ -122,9 +122,9 @@ FAULTY = """\
 topology: Faulty
 clock: virtual
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x000}
-  eventLogger: {class: components.svc.EventLogger, base_id: 0x100}
-  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x400}
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x000}
+  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x100}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore, base_id: 0x400}
   src:         {class: tests.core.parts.Source, base_id: 0x200}
   sink:        {class: tests.core.parts.Sink, base_id: 0x300, queue_size: 100}
 connections:
@@ -166,9 +166,9 @@ async def test_fatal_policy_makes_a_fault_end_the_deployment(tmp_path: Path) -> 
 BROKEN_START = """\
 topology: BrokenStart
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x000}
-  eventLogger: {class: components.svc.EventLogger, base_id: 0x100}
-  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x400}
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x000}
+  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x100}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore, base_id: 0x400}
   bad: {class: tests.topology.loops.FailsToStart, base_id: 0x200}
 patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore}
 """
@@ -188,14 +188,14 @@ def test_two_deployments_with_same_named_packages_each_load_their_own(tmp_path: 
     for folder, value in (("one", 1), ("two", 2)):
         (tmp_path / folder / "local").mkdir(parents=True)
         (tmp_path / folder / "local" / "__init__.py").write_text(
-            f"from components.demo import Counter\n\n\nclass Local(Counter):\n    VALUE = {value}\n"
+            f"from fprimepy.components.demo import Counter\n\n\nclass Local(Counter):\n    VALUE = {value}\n"
         )
         (tmp_path / folder / "top.yaml").write_text(
             "topology: T\ninstances:\n"
-            "  cmdDisp: {class: components.svc.CommandDispatcher, base_id: 0x100}\n"
-            "  eventLogger: {class: components.svc.EventLogger, base_id: 0x200}\n"
-            "  tlmStore: {class: components.svc.TelemetryStore, base_id: 0x300}\n"
-            "  prmDb: {class: components.svc.PrmDb, base_id: 0x400}\n"
+            "  cmdDisp: {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100}\n"
+            "  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x200}\n"
+            "  tlmStore: {class: fprimepy.components.svc.TelemetryStore, base_id: 0x300}\n"
+            "  prmDb: {class: fprimepy.components.svc.PrmDb, base_id: 0x400}\n"
             "  local: {class: local.Local, base_id: 0x1000}\n"
             "patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, param: prmDb}\n"
         )
@@ -208,10 +208,10 @@ async def test_stopping_while_an_async_handler_waits_does_not_hang(tmp_path: Pat
     path = tmp_path / "slow.yaml"
     path.write_text(
         "topology: Slow\nclock: virtual\ninstances:\n"
-        "  cmdDisp: {class: components.svc.CommandDispatcher, base_id: 0x100}\n"
-        "  eventLogger: {class: components.svc.EventLogger, base_id: 0x200}\n"
-        "  tlmStore: {class: components.svc.TelemetryStore, base_id: 0x300}\n"
-        "  prmDb: {class: components.svc.PrmDb, base_id: 0x400}\n"
+        "  cmdDisp: {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100}\n"
+        "  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x200}\n"
+        "  tlmStore: {class: fprimepy.components.svc.TelemetryStore, base_id: 0x300}\n"
+        "  prmDb: {class: fprimepy.components.svc.PrmDb, base_id: 0x400}\n"
         "  thermo: {class: tests.core.parts.Thermostat, base_id: 0x1000}\n"
         "patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, param: prmDb}\n"
     )

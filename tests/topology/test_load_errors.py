@@ -12,11 +12,11 @@ from fprimepy.topology import load_topology
 HEAD = """\
 topology: T
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x100}
-  eventLogger: {class: components.svc.EventLogger, base_id: 0x200}
-  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x300}
-  prmDb:       {class: components.svc.PrmDb, base_id: 0x400}
-  counter:     {class: components.demo.Counter, base_id: 0x1000}
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100}
+  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x200}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore, base_id: 0x300}
+  prmDb:       {class: fprimepy.components.svc.PrmDb, base_id: 0x400}
+  counter:     {class: fprimepy.components.demo.Counter, base_id: 0x1000}
 """
 PATTERNS = """\
 patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, param: prmDb}
@@ -50,20 +50,22 @@ def test_malformed_yaml_names_line_and_column(tmp_path: Path) -> None:
 def test_unknown_class_names_the_class_line_and_suggests(tmp_path: Path) -> None:
     path = write(tmp_path, HEAD.replace("demo.Counter", "demo.Countr") + PATTERNS)
     assert str(error_of(path)) == (
-        f"{path}:7:17: instance counter: unknown class 'components.demo.Countr'; did you mean 'Counter'?"
+        f"{path}:7:17: instance counter: unknown class 'fprimepy.components.demo.Countr'; did you mean 'Counter'?"
     )
 
 
 def test_duplicate_instance_name_names_both_lines(tmp_path: Path) -> None:
     path = write(
-        tmp_path, HEAD + "  counter: {class: components.demo.Counter, base_id: 0x2000}\n" + PATTERNS
+        tmp_path,
+        HEAD + "  counter: {class: fprimepy.components.demo.Counter, base_id: 0x2000}\n" + PATTERNS,
     )
     assert str(error_of(path)) == f"{path}:8:3: duplicate key 'counter' (first defined on line 7)"
 
 
 def test_overlapping_id_ranges_name_both_instances(tmp_path: Path) -> None:
     path = write(
-        tmp_path, HEAD + "  other: {class: components.demo.Counter, base_id: 0x1001}\n" + PATTERNS
+        tmp_path,
+        HEAD + "  other: {class: fprimepy.components.demo.Counter, base_id: 0x1001}\n" + PATTERNS,
     )
     err = str(error_of(path))
     assert err.startswith(f"{path}:8:")
@@ -73,13 +75,15 @@ def test_overlapping_id_ranges_name_both_instances(tmp_path: Path) -> None:
 def test_unknown_key_is_reported_at_its_line(tmp_path: Path) -> None:
     path = write(
         tmp_path,
-        HEAD + "  x: {class: components.demo.Counter, base_id: 0x3000, qeue_size: 3}\n" + PATTERNS,
+        HEAD
+        + "  x: {class: fprimepy.components.demo.Counter, base_id: 0x3000, qeue_size: 3}\n"
+        + PATTERNS,
     )
-    assert str(error_of(path)) == f"{path}:8:56: instances.x.qeue_size: unknown key 'qeue_size'"
+    assert str(error_of(path)) == f"{path}:8:65: instances.x.qeue_size: unknown key 'qeue_size'"
 
 
 def test_port_type_mismatch_names_both_ports(tmp_path: Path) -> None:
-    text = HEAD + "  rg: {class: components.svc.RateGroup, base_id: 0x500}\n"
+    text = HEAD + "  rg: {class: fprimepy.components.svc.RateGroup, base_id: 0x500}\n"
     text += "connections:\n  - rg.RateGroupMemberOut[0] -> cmdDisp.compCmdReg[3]\n" + PATTERNS
     path = write(tmp_path, text)
     assert str(error_of(path)) == (
@@ -89,7 +93,7 @@ def test_port_type_mismatch_names_both_ports(tmp_path: Path) -> None:
 
 
 def test_unknown_port_suggests_the_closest(tmp_path: Path) -> None:
-    text = HEAD + "  rg: {class: components.svc.RateGroup, base_id: 0x500}\n"
+    text = HEAD + "  rg: {class: fprimepy.components.svc.RateGroup, base_id: 0x500}\n"
     text += "connections:\n  - rg.RateGroupMemberOut[0] -> counter.schedin\n" + PATTERNS
     assert "counter has no input port 'schedin'; did you mean 'schedIn'?" in str(
         error_of(write(tmp_path, text))
@@ -97,7 +101,7 @@ def test_unknown_port_suggests_the_closest(tmp_path: Path) -> None:
 
 
 def test_output_index_connected_twice(tmp_path: Path) -> None:
-    text = HEAD + "  rg: {class: components.svc.RateGroup, base_id: 0x500}\n"
+    text = HEAD + "  rg: {class: fprimepy.components.svc.RateGroup, base_id: 0x500}\n"
     text += "connections:\n  - rg.RateGroupMemberOut[0] -> counter.schedIn\n"
     text += "  - rg.RateGroupMemberOut[0] -> tlmStore.Run\n" + PATTERNS
     path = write(tmp_path, text)

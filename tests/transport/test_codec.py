@@ -6,7 +6,7 @@ import dataclasses
 
 import pytest
 
-from components.mission.ports import Act, EnvSet, Move, Signal
+from fprimepy.components.mission.ports import Act, EnvSet, Move, Signal
 from fprimepy.core.fw import (
     Cmd,
     CmdResponse,

@@ -152,13 +152,13 @@ async def test_a_client_node_reaches_its_peer_through_a_router_node(node: Any) -
 COMMANDS = """\
 topology: Commands
 instances:
-  cmdDisp:     {class: components.svc.CommandDispatcher, base_id: 0x100, node: a}
-  eventLogger: {class: components.svc.EventLogger, base_id: 0x200, node: a}
-  tlmStore:    {class: components.svc.TelemetryStore, base_id: 0x300, node: a}
-  timeSource:  {class: components.svc.TimeSource, base_id: 0x400, node: a}
-  prmDb:       {class: components.svc.PrmDb, base_id: 0x500, node: a}
-  simManager:  {class: components.mission.SimManager, base_id: 0x1000, node: b}
-  counter:     {class: components.demo.Counter, base_id: 0x2000, node: b}
+  cmdDisp:     {class: fprimepy.components.svc.CommandDispatcher, base_id: 0x100, node: a}
+  eventLogger: {class: fprimepy.components.svc.EventLogger, base_id: 0x200, node: a}
+  tlmStore:    {class: fprimepy.components.svc.TelemetryStore, base_id: 0x300, node: a}
+  timeSource:  {class: fprimepy.components.svc.TimeSource, base_id: 0x400, node: a}
+  prmDb:       {class: fprimepy.components.svc.PrmDb, base_id: 0x500, node: a}
+  simManager:  {class: fprimepy.components.mission.SimManager, base_id: 0x1000, node: b}
+  counter:     {class: fprimepy.components.demo.Counter, base_id: 0x2000, node: b}
 patterns: {command: cmdDisp, event: eventLogger, telemetry: tlmStore, time: timeSource, param: prmDb}
 """
 

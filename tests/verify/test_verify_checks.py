@@ -9,6 +9,7 @@ import pytest
 from rich.console import Console
 
 from fprimepy.errors import InputError
+from fprimepy.formats import read_automaton
 from fprimepy.logic import (
     And,
     Automaton,
@@ -24,7 +25,6 @@ from fprimepy.logic import (
     RegionEncoding,
     Var,
 )
-from fprimepy.synth.formats import read_automaton
 from fprimepy.verify import verify
 
 DATA = Path(__file__).parent.parent / "data" / "aut"

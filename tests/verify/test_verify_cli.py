@@ -109,9 +109,9 @@ FIREFIGHTING = shared_path("corpus/ltlmop/firefighting/firefighting.spec")
 def test_ltlmop_spec_and_solver_strategy(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
+    from fprimepy.formats import write_automaton
     from fprimepy.spec import compile_path
     from fprimepy.synth import solve
-    from fprimepy.synth.formats import write_automaton
 
     game = compile_path(str(FIREFIGHTING)).game
     aut = solve(game, semantics="robotics").strategy()

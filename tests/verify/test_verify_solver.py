@@ -7,9 +7,9 @@ from dataclasses import replace
 
 import pytest
 
+from fprimepy.formats import parse_aut_text, to_aut_text
 from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth import read_slugsin, solve
-from fprimepy.synth.formats import parse_aut_text, to_aut_text
 from fprimepy.verify import verify
 from tests.shared import shared_path
 

@@ -36,9 +36,7 @@ class Instance:
     kind: str  # passive / queued / active
     queue_size: int = 10
     priority: int = 100
-    role: str = (
-        ""  # the service or extra role (components.svc.PrmDb, comm, ...) or "" for a user one
-    )
+    role: str = ""  # the service or extra role (fprimepy.components.svc.PrmDb, comm, ...) or "" for a user one
 
 
 @dataclass
@@ -125,10 +123,10 @@ def plan_deployment(
                 name, service.fprime, ispec.base_id, service.kind, queue, service.priority, path
             )
         )
-        if path == "components.svc.RateGroupDriver":
+        if path == "fprimepy.components.svc.RateGroupDriver":
             period = float(ispec.init.get("period", 0.1))
             dividers = [int(d) for d in ispec.init.get("dividers", [1])]
-        if path == "components.svc.PrmDb" and ispec.init.get("path"):
+        if path == "fprimepy.components.svc.PrmDb" and ispec.init.get("path"):
             prm_file = str(ispec.init["path"])
 
     patterns: dict[str, str] = {}
@@ -139,7 +137,7 @@ def plan_deployment(
             if target not in services:
                 raise InputError(
                     f"the {kind} pattern's instance {target!r} is not an fprimepy service "
-                    "(components.svc); F Prime's own component takes its place",
+                    "(fprimepy.components.svc); F Prime's own component takes its place",
                     where,
                 )
             patterns[fpp_kind] = target
@@ -190,7 +188,7 @@ def plan_deployment(
                 group_members[inst] = max(group_members.get(inst, 0), index + 1)
         direct.append(f"{ends[0]} -> {ends[1]}")
 
-    driver = roles.get("components.svc.RateGroupDriver")
+    driver = roles.get("fprimepy.components.svc.RateGroupDriver")
     scale = 1
     if tick_members and driver is None:
         raise InputError("the generated mission components need a rate group driver", where)
@@ -200,7 +198,7 @@ def plan_deployment(
             scale = round(ratio)
     timer_ms = max(1, round(period / scale * 1000))
     dividers = [d * scale for d in dividers]
-    rate_groups = [i.name for i in instances if i.role == "components.svc.RateGroup"]
+    rate_groups = [i.name for i in instances if i.role == "fprimepy.components.svc.RateGroup"]
     if tick_members:
         group = _unique("tickRateGroup", taken)
         instances.append(Instance(group, "Svc.ActiveRateGroup", base, "active", 10, 119, "tick"))
@@ -300,7 +298,7 @@ def topology_fpp(dep: Deployment) -> str:
         f"      {ident(events)}.FatalAnnounce -> {r['fatalHandler']}.FatalReceive",
         "    }",
     ]
-    seq = r.get("components.svc.CmdSequencer")
+    seq = r.get("fprimepy.components.svc.CmdSequencer")
     if seq is not None:
         lines += [
             "",
@@ -325,7 +323,9 @@ def topology_defs_hpp(dep: Deployment) -> str:
     n = dep.name
     guard = f"{n.upper()}_{n.upper()}TOPOLOGYDEFS_HPP"
     pinged = [
-        i.name for i in dep.instances if i.kind == "active" and i.role.startswith("components.svc")
+        i.name
+        for i in dep.instances
+        if i.kind == "active" and i.role.startswith("fprimepy.components.svc")
     ]
     pinged += [i.name for i in dep.instances if i.role == "tick"]
     lines = [
@@ -424,17 +424,17 @@ def topology_cpp(dep: Deployment) -> str:
         "",
         "static void configureTopology() {",
     ]
-    driver = r.get("components.svc.RateGroupDriver")
+    driver = r.get("fprimepy.components.svc.RateGroupDriver")
     if driver is not None:
         lines.append(f"    {driver}.configure(rateGroupDivisorsSet);")
     for group in dep.rate_groups:
         lines.append(
             f"    {group}.configure({group}Context, FW_NUM_ARRAY_ELEMENTS({group}Context));"
         )
-    prm = r.get("components.svc.PrmDb")
+    prm = r.get("fprimepy.components.svc.PrmDb")
     if prm is not None:
         lines += [f'    {prm}.configure("{dep.prm_file}");', f"    {prm}.readParamFile();"]
-    seq = r.get("components.svc.CmdSequencer")
+    seq = r.get("fprimepy.components.svc.CmdSequencer")
     if seq is not None:
         lines.append(f"    {seq}.allocateBuffer(0, mallocator, CMD_SEQ_BUFFER_SIZE);")
     lines += [f"    {r['downlink']}.setup(framing);", f"    {r['uplink']}.setup(deframing);"]

@@ -1,6 +1,6 @@
 """The mission components in C++, generated as the thesis's FPBuilder did.
 
-* the executor (:class:`components.mission.Executor`): the strategy automaton compiled into a table
+* the executor (:class:`fprimepy.components.mission.Executor`): the strategy automaton compiled into a table
   (one row per state: the sensed inputs, the actions it wants, its region, its successors and the
   text ``SHOW_TRANSITION`` shows), and Algorithms 3-1 to 3-3 over it as the Python executor runs
   them, with the same events and arguments;
@@ -150,7 +150,7 @@ class _Gen:
 def _executor(g: _Gen, ex: Any, where: Location) -> MissionCode:
     from fprimepy.logic.formula import evaluate
 
-    strat = _components("components.mission.strategy")
+    strat = _components("fprimepy.components.mission.strategy")
 
     ex.setup()
     aut = ex.aut
@@ -882,7 +882,7 @@ def _env_manager(g: _Gen, env: Any, model: ComponentModel) -> MissionCode:
 
 
 def _action(g: _Gen, action: Any, cls: type) -> MissionCode:
-    start_action = _components("components.mission").StartAction
+    start_action = _components("fprimepy.components.mission").StartAction
     name = g.cpp.name
     asynchronous = bool(getattr(cls, "asynchronous", True))
     interruptible = bool(getattr(cls, "interruptible", True))
@@ -1153,8 +1153,8 @@ def mission_code(topology: Topology, instance: str, symbols: Symbols) -> Mission
         InputError: for mission features that have no C++ version.
     """
     try:
-        m = _components("components.mission")
-        action_base = _components("components.mission.actions").Action
+        m = _components("fprimepy.components.mission")
+        action_base = _components("fprimepy.components.mission.actions").Action
     except ImportError:
         return None
     kinds = (m.Executor, m.Controller, m.SimManager, m.EnvManager, m.MoveAction, action_base)

@@ -1,6 +1,6 @@
 """fprimepy's framework services as F Prime's own components, and the instances F Prime adds.
 
-Each ``components.svc`` class maps onto the F Prime component that does the same job, keeping the
+Each ``fprimepy.components.svc`` class maps onto the F Prime component that does the same job, keeping the
 instance's name and base id; its ports are renamed where F Prime spells them differently. F Prime
 needs a few instances fprimepy does without (the ground link, fatal handling, a text logger and
 the timer that drives the rate groups): :func:`extra_instances` adds them at base ids above the
@@ -27,24 +27,26 @@ class Service:
 
 
 SERVICES: dict[str, Service] = {
-    "components.svc.CommandDispatcher": Service(
+    "fprimepy.components.svc.CommandDispatcher": Service(
         "Svc.CommandDispatcher", "active", 101, 20, module="Svc/CmdDispatcher"
     ),
-    "components.svc.EventLogger": Service(
+    "fprimepy.components.svc.EventLogger": Service(
         "Svc.ActiveLogger", "active", 98, 10, module="Svc/ActiveLogger"
     ),
-    "components.svc.TelemetryStore": Service(
+    "fprimepy.components.svc.TelemetryStore": Service(
         "Svc.TlmChan", "active", 97, 10, {"Run": "Run", "pktSend": "PktSend"}, "Svc/TlmChan"
     ),
-    "components.svc.PrmDb": Service("Svc.PrmDb", "active", 96, 10, module="Svc/PrmDb"),
-    "components.svc.TimeSource": Service("Svc.PosixTime", "passive", module="Svc/PosixTime"),
-    "components.svc.RateGroupDriver": Service(
+    "fprimepy.components.svc.PrmDb": Service("Svc.PrmDb", "active", 96, 10, module="Svc/PrmDb"),
+    "fprimepy.components.svc.TimeSource": Service(
+        "Svc.PosixTime", "passive", module="Svc/PosixTime"
+    ),
+    "fprimepy.components.svc.RateGroupDriver": Service(
         "Svc.RateGroupDriver",
         "passive",
         ports={"cycleOut": "CycleOut"},
         module="Svc/RateGroupDriver",
     ),
-    "components.svc.RateGroup": Service(
+    "fprimepy.components.svc.RateGroup": Service(
         "Svc.ActiveRateGroup",
         "active",
         120,
@@ -52,7 +54,7 @@ SERVICES: dict[str, Service] = {
         {"CycleIn": "CycleIn", "RateGroupMemberOut": "RateGroupMemberOut"},
         "Svc/ActiveRateGroup",
     ),
-    "components.svc.CmdSequencer": Service(
+    "fprimepy.components.svc.CmdSequencer": Service(
         "Svc.CmdSequencer",
         "active",
         100,

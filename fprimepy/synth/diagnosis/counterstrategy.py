@@ -17,10 +17,10 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from fprimepy.logic import Automaton, AutState
+from fprimepy.logic.automaton import CounterAutState
 from fprimepy.synth.backend import Bdd, Node
 from fprimepy.synth.diagnosis.operators import env_cox
 from fprimepy.synth.fixpoint import Semantics
-from fprimepy.synth.formats import CounterAutState
 from fprimepy.synth.symbolic import SymbolicGame
 
 __all__ = ("Counterstrategy", "Memory", "compute_counterstrategy")

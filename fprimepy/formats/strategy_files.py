@@ -10,12 +10,12 @@ from typing import Literal
 
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
+from fprimepy.formats.aut import parse_aut_text, to_aut_text
+from fprimepy.formats.dot import to_dot
+from fprimepy.formats.strategy_json import from_json, to_json
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import VarName
-from fprimepy.synth.formats.aut import parse_aut_text, to_aut_text
-from fprimepy.synth.formats.dot import to_dot
-from fprimepy.synth.formats.json_format import from_json, to_json
 
 __all__ = ("AutomatonFormat", "read_automaton", "spec_sensors", "write_automaton")
 

@@ -22,10 +22,9 @@ from collections.abc import Mapping
 from typing import Any
 
 from fprimepy.errors import InputError, Location
-from fprimepy.logic.automaton import Automaton, AutState
+from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import StateId, VarName
-from fprimepy.synth.formats.aut import CounterAutState
 
 __all__ = ("FORMAT_NAME", "from_json", "to_json")
 

@@ -8,8 +8,7 @@ states are drawn bold, with an arrow from an invisible start point.
 
 from __future__ import annotations
 
-from fprimepy.logic.automaton import Automaton, AutState
-from fprimepy.synth.formats.aut import CounterAutState
+from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 
 __all__ = ("to_dot",)
 

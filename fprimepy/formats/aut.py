@@ -20,7 +20,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from fprimepy.errors import InputError, Location
-from fprimepy.logic.automaton import Automaton, AutState
+from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import StateId, VarName
 
@@ -37,17 +37,6 @@ _SUCCESSORS = re.compile(r"^With\s+successors\s*:\s*(?P<ids>[\d,\s]*)$")
 _NO_SUCCESSORS = re.compile(r"^With\s+no\s+successors\.?$")
 _VALUE = re.compile(r"^(?P<name>\w+):(?P<value>[01])$")
 _PAIR_RANK = re.compile(r"^\(\s*(-?\d+)\s*,\s*(-?\d+)\s*\)$")
-
-
-@dataclass(frozen=True)
-class CounterAutState(AutState):
-    """A state of an environment counterstrategy.
-
-    ``rank`` is the system goal ``j`` the environment prevents (``-1`` before one is chosen) and
-    ``env_goal`` the environment goal ``i`` it pursues.
-    """
-
-    env_goal: int = 0
 
 
 def _rank_text(state: AutState) -> str:

@@ -1,0 +1,36 @@
+"""The file formats, one module each holding its reader and its writer.
+
+Strategy automata: LTLMoP's ``.aut`` (:mod:`.aut`), fprimepy's JSON (:mod:`.strategy_json`) and
+Graphviz DOT pictures (:mod:`.dot`, written only); :mod:`.strategy_files` picks one by extension.
+The layer depends on :mod:`fprimepy.logic` only, so that the solver, the simulator and the
+on-board executor read the same files through one module.
+"""
+
+from fprimepy.formats.aut import (
+    INITIAL_BY_VALUATION,
+    CounterAutState,
+    parse_aut_text,
+    to_aut_text,
+)
+from fprimepy.formats.dot import to_dot
+from fprimepy.formats.strategy_files import (
+    AutomatonFormat,
+    read_automaton,
+    spec_sensors,
+    write_automaton,
+)
+from fprimepy.formats.strategy_json import from_json, to_json
+
+__all__ = (
+    "INITIAL_BY_VALUATION",
+    "AutomatonFormat",
+    "CounterAutState",
+    "from_json",
+    "parse_aut_text",
+    "read_automaton",
+    "spec_sensors",
+    "to_aut_text",
+    "to_dot",
+    "to_json",
+    "write_automaton",
+)
