@@ -3,6 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+TEST_STAMP := $(VENV)/.installed-test
 
 .PHONY: demo ref test bench clean fprime-venv
 
@@ -24,11 +25,15 @@ $(FPRIME_STAMP):
 
 fprime-venv: $(FPRIME_STAMP)
 
+# the demo needs the project only; the test extras (fprime-gds, mypy, omega, ...) come with `make test`
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(BIN)/pip install --quiet -e .
 	touch $(STAMP)
+
+$(TEST_STAMP): $(STAMP)
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(TEST_STAMP)
 
 demo: $(STAMP)
 	$(BIN)/fprimepy demo rescap --out out/rescap
@@ -36,13 +41,13 @@ demo: $(STAMP)
 ref: $(STAMP)
 	$(BIN)/fprimepy run topologies/ref.yaml --duration 5
 
-test: $(STAMP) fprime-venv
+test: $(TEST_STAMP) fprime-venv
 	$(BIN)/ruff check fprimepy components tests tools
 	$(BIN)/ruff format --check fprimepy components tests tools
 	$(BIN)/mypy
 	$(BIN)/pytest
 
-bench: $(STAMP)
+bench: $(TEST_STAMP)
 	for b in tools/bench/*.py; do $(BIN)/python $$b || exit 1; done
 
 clean:

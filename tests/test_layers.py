@@ -5,8 +5,9 @@ package of ``fprimepy`` (``fprimepy.core``, ``fprimepy.spec``, ...), the façade
 or ``fprimepy.components`` (the on-board components, ``components/`` in the repository). The rules:
 
 * the bottom layers import only what is listed for them in :data:`ONLY` (``core`` nothing of ours
-  but ``errors``/``files``, ``logic`` nothing but ``errors``, ``spec``/``maps`` only ``logic``,
-  ``synth``/``verify`` only ``logic``, so never each other, ...);
+  but ``errors``/``files``, ``logic`` nothing but ``errors``, ``formats`` and ``maps`` only
+  ``logic``, ``spec``, ``synth`` and ``verify`` only ``logic`` and ``formats``, so never each
+  other, ...);
 * the rest never import what :data:`NEVER` lists (``gds``, ``sim``, ``fpp``, ``transport`` not
   each other nor the front end, solver and generator; on-board components not the ground system;
   library code not ``cli``);
@@ -41,11 +42,15 @@ ONLY: dict[str, set[str]] = {
     "fprimepy.core": _BASE,
     "fprimepy.logic": {"fprimepy.errors"},
     "fprimepy.formats": _BASE | {"fprimepy.logic"},
-    "fprimepy.spec": _BASE | {"fprimepy.logic"},
+    "fprimepy.spec": _BASE | {"fprimepy.logic", "fprimepy.formats"},
     "fprimepy.maps": _BASE | {"fprimepy.logic"},
-    "fprimepy.synth": _BASE | {"fprimepy.logic"},
-    "fprimepy.verify": _BASE | {"fprimepy.logic"},
+    "fprimepy.synth": _BASE | {"fprimepy.logic", "fprimepy.formats"},
+    "fprimepy.verify": _BASE | {"fprimepy.logic", "fprimepy.formats"},
     "fprimepy.topology": _BASE | {"fprimepy.core"},
+    # the one door to the front end, the solver and the checker
+    "fprimepy.pipeline": _BASE
+    | {"fprimepy.logic", "fprimepy.formats", "fprimepy.maps", "fprimepy.spec", "fprimepy.synth"}
+    | {"fprimepy.verify"},
     "fprimepy": _BASE | {"fprimepy.core", "fprimepy.topology"},
 }
 
@@ -58,33 +63,18 @@ NEVER: dict[str, set[str]] = {
     # the runtime packages depend on core/topology (and the data of logic/maps), not on each
     # other, and not on the front end, the solver or the generator
     **{layer: (_RUNTIME - {layer}) | _PIPELINE for layer in _RUNTIME},
-    # the generator writes deployments; it does not run them
-    "fprimepy.codegen": set(_RUNTIME),
+    # the generator writes deployments; it does not run them, and reaches the front end, the
+    # solver and the checker through the pipeline
+    "fprimepy.codegen": _RUNTIME | {"fprimepy.spec", "fprimepy.synth", "fprimepy.verify"},
     # on-board components do not import the ground system
-    "fprimepy.components": {"fprimepy.gds", "fprimepy.console"},
+    "fprimepy.components": {"fprimepy.gds"},
 }
 
 #: layers whose function-local import outside ``cli`` hides a pipeline edge
-HIDDEN = {"fprimepy.maps", *_PIPELINE}
+HIDDEN = {"fprimepy.maps", "fprimepy.pipeline", *_PIPELINE}
 
-#: today's exceptions: (importing module, imported layer, rule), each to remove (issue #11)
-KNOWN: set[tuple[str, str, str]] = {
-    # issue #11: sim plays a mission from its specification; it is to call the pipeline module
-    # (spec -> synth -> diagnose -> verify, typed results) and read strategies from a formats
-    # home, not reach into the front end, the solver and the generator
-    ("fprimepy.sim.demos", "fprimepy.codegen", "never"),
-    ("fprimepy.sim.demos", "fprimepy.codegen", "hidden"),
-    ("fprimepy.sim.runner", "fprimepy.codegen", "never"),
-    ("fprimepy.sim.runner", "fprimepy.spec", "never"),
-    ("fprimepy.sim.runner", "fprimepy.spec", "hidden"),
-    # issue #11: the generator imports spec/synth/verify/maps inside its functions (and types the
-    # compiled spec as Any); the pipeline module is to carry these edges, typed
-    ("fprimepy.codegen.generate", "fprimepy.maps", "hidden"),
-    ("fprimepy.codegen.generate", "fprimepy.spec", "hidden"),
-    ("fprimepy.codegen.generate", "fprimepy.synth", "hidden"),
-    ("fprimepy.codegen.generate", "fprimepy.verify", "hidden"),
-    ("fprimepy.codegen.team", "fprimepy.spec", "hidden"),
-}
+#: today's exceptions: (importing module, imported layer, rule); none are left (issue #11)
+KNOWN: set[tuple[str, str, str]] = set()
 
 
 @dataclass(frozen=True, order=True)

@@ -18,6 +18,7 @@ from collections.abc import Callable, Sequence
 from rich.console import Console
 
 from fprimepy.errors import InputError, RuntimeFault
+from fprimepy.version import VERSION
 
 __all__ = ("EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "EXIT_UNREALIZABLE", "main")
 
@@ -43,6 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
         "component systems, generated and run.",
         epilog="Exit codes: 0 success, 1 failure while running, 2 bad input, 3 no strategy.",
     )
+    parser.add_argument("--version", action="version", version=f"fprimepy {VERSION}")
     sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB", parser_class=_Parser)
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         if info.name.startswith("_"):

@@ -8,7 +8,11 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("check", help="validate a topology file and print a summary")
+    p = sub.add_parser(
+        "check",
+        help="validate a topology file and print a summary",
+        description="Load a topology, check it as the runtime would (classes, ids, ports and their types, connections, patterns) and print its instances and connections. Nothing runs. Exit 2 with file:line:col on the first error.",
+    )
     p.add_argument("topology", help="topology YAML file")
     p.set_defaults(func=_check)
 

@@ -39,9 +39,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 def _demo(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    from fprimepy.console import event_text
     from fprimepy.core.fw import EventRecord, Severity
-    from fprimepy.sim.demos import run_demo
+    from fprimepy.demos import run_demo
+    from fprimepy.gds.records import event_text
 
     console = Console(highlight=False, soft_wrap=True)
     out = Path(args.out or f"demo-{Path(args.name).stem}")

@@ -8,7 +8,11 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("dict", help="write the deployment's F Prime JSON dictionary")
+    p = sub.add_parser(
+        "dict",
+        help="write the deployment's F Prime JSON dictionary",
+        description="Write the deployment's dictionary in F Prime's JSON format (commands, events, channels, parameters, types, with the ids and opcodes the runtime uses), for fprime-gds, fprime-cli and fprimepy's own ground tools.",
+    )
     p.add_argument("topology", help="topology YAML file")
     p.add_argument(
         "-o",

@@ -9,7 +9,11 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("fpp", help="export a topology as F Prime FPP files")
+    p = sub.add_parser(
+        "fpp",
+        help="export a topology as F Prime FPP files",
+        description="F Prime's modelling language: 'export' writes the topology as FPP checked by fpp-check; 'project' writes an F Prime C++ project that builds against the real framework.",
+    )
     verbs = p.add_subparsers(dest="fpp_verb", required=True, metavar="VERB")
     e = verbs.add_parser(
         "export",

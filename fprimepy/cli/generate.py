@@ -14,14 +14,20 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from fprimepy.codegen.manifest import MissionEntry
+    from fprimepy.formats.manifest import MissionEntry
 
 __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
-        "generate", help="generate a runnable deployment from a mission specification"
+        "generate",
+        help="generate a runnable deployment from a mission specification",
+        description="Synthesize the mission's strategy (or reuse one newer than the "
+        "specification), verify it and write the deployment: topology.yaml, global_control.py, "
+        "and per mission its module, configuration and one user module per action (written once, "
+        "never overwritten). Several robots: a team file, or --mode append. Exit 3 with the "
+        "diagnosis when the specification has no strategy.",
     )
     p.add_argument(
         "spec",
@@ -29,7 +35,13 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         help="mission project (.yaml), LTLMoP .spec, or a team file of several robots (not needed with --mode clean)",
     )
     p.add_argument("--deployment", "-d", required=True, metavar="DIR", help="the deployment folder")
-    p.add_argument("--mode", choices=("overwrite", "append", "clean"), default="overwrite")
+    p.add_argument(
+        "--mode",
+        choices=("overwrite", "append", "clean"),
+        default="overwrite",
+        help="overwrite: the deployment holds this mission only (default); append: add one more "
+        "robot; clean: remove what the generator wrote (user code stays)",
+    )
     p.add_argument("--title", help="the mission's name in the log (default: from the project name)")
     p.add_argument(
         "--autostart",
@@ -89,7 +101,7 @@ def _generate(args: argparse.Namespace) -> int:
         from fprimepy.sim.scenario import load_scenario
 
         load_scenario(scenario)  # a bad file is refused before anything is written
-    from fprimepy.codegen.manifest import Manifest
+    from fprimepy.formats.manifest import Manifest
 
     before = Manifest.read(folder) if folder.is_dir() else None
     copied_before = before is not None and "scenario.yaml" in before.shared

@@ -8,9 +8,17 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("log", help="review run logs")
+    p = sub.add_parser(
+        "log",
+        help="review run logs",
+        description="Review the logs that 'fprimepy run --log-dir DIR' writes (events.jsonl, telemetry.jsonl).",
+    )
     verbs = p.add_subparsers(dest="log_verb", required=True, metavar="VERB")
-    show = verbs.add_parser("show", help="print a run log's events, filtered")
+    show = verbs.add_parser(
+        "show",
+        help="print a run log's events, filtered",
+        description="Print the events of a run log in time order, filtered by component, severity, name or time.",
+    )
     show.add_argument("folder", metavar="DIR", help="a log folder (events.jsonl ...)")
     show.add_argument(
         "-c", "--component", action="append", default=[], metavar="NAME", help="only this instance"
@@ -28,7 +36,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
 def _when(value: object) -> str:
     """A logged time (the time tag's seconds) as the console shows it; a bad one as it is."""
-    from fprimepy.console import time_text
+    from fprimepy.gds.records import time_text
 
     if isinstance(value, int | float) and not isinstance(value, bool):
         return time_text(float(value))
@@ -42,9 +50,9 @@ def _show(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from fprimepy.console import event_text
     from fprimepy.core.fw import Severity
     from fprimepy.errors import InputError, Location
+    from fprimepy.gds.records import event_text
     from fprimepy.gds.runlog import EventFilter, read_events, read_jsonl
 
     folder = Path(args.folder)

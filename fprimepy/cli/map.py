@@ -20,10 +20,18 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    parser = sub.add_parser("map", help="show a map or decompose it into convex pieces")
+    parser = sub.add_parser(
+        "map",
+        help="show a map or decompose it into convex pieces",
+        description="Maps of regions (LTLMoP .regions, YAML or GeoJSON): show them, or decompose them into the convex pieces a mission's strategy moves between.",
+    )
     verbs = parser.add_subparsers(dest="map_verb", required=True, metavar="SUBVERB")
 
-    show = verbs.add_parser("show", help="print the regions; draw the map and its pieces")
+    show = verbs.add_parser(
+        "show",
+        help="print the regions; draw the map and its pieces",
+        description="Print a map's regions with their kind, area and number of vertices; with -o, draw the map and its pieces as a PNG.",
+    )
     show.add_argument("map", metavar="MAP", help="a .regions, .yaml or .geojson map")
     show.add_argument("-o", "--output", metavar="PNG", help="write the picture here")
     show.add_argument(
@@ -35,7 +43,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     show.add_argument("--no-decompose", action="store_true", help="each region is its own piece")
     show.set_defaults(func=_show)
 
-    decompose = verbs.add_parser("decompose", help="print the pieces; write the decomposition")
+    decompose = verbs.add_parser(
+        "decompose",
+        help="print the pieces; write the decomposition",
+        description="Decompose a map into convex pieces (overlaps split, obstacles removed); print them, and with -o write the pieces, their regions and adjacency as YAML, JSON or LTLMoP .regions.",
+    )
     decompose.add_argument("map", metavar="MAP", help="a .regions, .yaml or .geojson map")
     decompose.add_argument(
         "-o",

@@ -19,7 +19,11 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("run", help="run a deployment")
+    p = sub.add_parser(
+        "run",
+        help="run a deployment",
+        description="Run a topology on the asyncio runtime until --duration, Ctrl-C or SIGTERM: on the wall clock, or on a virtual clock as fast as possible (--virtual-time); optionally with a ground link (--gds, --serve), as one node of a distributed deployment (--node), or in the built-in simulator (--scenario).",
+    )
     p.add_argument("topology", help="topology YAML file")
     p.add_argument(
         "--duration", type=float, default=None, metavar="SECONDS", help="stop after this long"
@@ -37,13 +41,13 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "the wall-clock time of the start",
     )
     p.add_argument("--quiet", action="store_true", help="do not print events")
-    from fprimepy.gds.runoptions import add_ground_options
+    from fprimepy.cli._ground_options import add_ground_options
 
     add_ground_options(p)
-    from fprimepy.transport.runoptions import add_transport_options
+    from fprimepy.cli._transport_options import add_transport_options
 
     add_transport_options(p)
-    from fprimepy.sim.runoptions import add_simulation_options
+    from fprimepy.cli._simulation_options import add_simulation_options
 
     add_simulation_options(p)
     p.set_defaults(func=_run)
@@ -63,23 +67,23 @@ def log_dir_overrides(topology: Any, log_dir: str | None) -> dict[str, dict[str,
 def _run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    from fprimepy.console import event_text
     from fprimepy.core.clock import VirtualClock
     from fprimepy.core.fw import EventRecord
     from fprimepy.errors import InputError
+    from fprimepy.gds.records import event_text
     from fprimepy.topology import Deployment, load_topology
 
     if args.duration is not None and args.duration < 0:
         raise InputError(f"--duration must not be negative, not {args.duration}")
     topology = load_topology(args.topology)
     console = Console(highlight=False, soft_wrap=True)
-    from fprimepy.sim.runoptions import (
+    from fprimepy.cli._simulation_options import (
         autostart_overrides,
         run_with_simulation,
         simulation_of,
         start_hint,
     )
-    from fprimepy.transport.runoptions import node_options, run_with_transport
+    from fprimepy.cli._transport_options import node_options, run_with_transport
 
     async def main() -> None:
         # virtual second 0 is the wall-clock time now, so fprime-gds shows readable time tags
@@ -109,7 +113,7 @@ def _run(args: argparse.Namespace) -> int:
         loop = asyncio.get_running_loop()
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.add_signal_handler(sig, deployment.stop)
-        from fprimepy.gds.runoptions import run_with_ground
+        from fprimepy.cli._ground_options import run_with_ground
 
         try:
             await run_with_transport(

@@ -15,9 +15,17 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("seq", help="check or run a command sequence")
+    p = sub.add_parser(
+        "seq",
+        help="check or run a command sequence",
+        description="Command sequences (F Prime's plain-text .seq: one command per line with an absolute or relative time): check one against a dictionary, or run it.",
+    )
     verbs = p.add_subparsers(dest="seq_verb", required=True, metavar="VERB")
-    check = verbs.add_parser("check", help="check a sequence against a dictionary or topology")
+    check = verbs.add_parser(
+        "check",
+        help="check a sequence against a dictionary or topology",
+        description="Check every line of a sequence: the command exists, its arguments have the right number and types, the times are valid. Exit 2 at the first bad line.",
+    )
     check.add_argument("file", help="sequence file")
     check.add_argument("dictionary", metavar="DICTIONARY", help="JSON dictionary or topology YAML")
     check.set_defaults(func=_check)
@@ -65,9 +73,9 @@ def _run(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
-    from fprimepy.console import time_text
     from fprimepy.core.fw import CmdResponse
     from fprimepy.gds.dictionary import load_dictionary
+    from fprimepy.gds.records import time_text
     from fprimepy.gds.sequence import Step, load_sequence, run_sequence
     from fprimepy.gds.session import open_ground, remote_dictionary
 

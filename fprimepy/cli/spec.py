@@ -18,19 +18,36 @@ __all__ = ("register",)
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    p = sub.add_parser("spec", help="check, compile and convert mission specifications")
+    p = sub.add_parser(
+        "spec",
+        help="check, compile and convert mission specifications",
+        description="Mission specifications (structured English in an LTLMoP .spec or a project .yaml, or GR(1) LTL in YAML): check them, compile them to a GR(1) game, convert LTLMoP projects.",
+    )
     verbs = p.add_subparsers(dest="spec_verb", required=True, metavar="SUBCOMMAND")
 
-    check = verbs.add_parser("check", help="parse and lower a specification; print a summary")
+    check = verbs.add_parser(
+        "check",
+        help="parse and lower a specification; print a summary",
+        description="Parse and lower a specification and print what it became: its propositions (sensors, actions, regions, pieces, encoding) and the conjuncts of each part of the game; with --ltl every sentence with its LTL.",
+    )
     check.add_argument("file", help="an LTLMoP .spec, a project .yaml or a GR(1) .yaml")
     check.add_argument(
         "--ltl", action="store_true", help="also print every sentence with the LTL it became"
     )
     check.set_defaults(func=_check)
 
-    comp = verbs.add_parser("compile", help="write the GR(1) game as JSON, .slugsin or JTLV")
+    comp = verbs.add_parser(
+        "compile",
+        help="write the GR(1) game as JSON, .slugsin or JTLV",
+        description="Compile a specification into its GR(1) game and write it for other solvers: fprimepy's JSON, slugs' .slugsin, or JTLV's .smv/.ltl pair.",
+    )
     comp.add_argument("file", help="an LTLMoP .spec, a project .yaml or a GR(1) .yaml")
-    comp.add_argument("--format", choices=("json", "slugsin", "jtlv"), default="json")
+    comp.add_argument(
+        "--format",
+        choices=("json", "slugsin", "jtlv"),
+        default="json",
+        help="json (fprimepy's, default), slugsin (slugs) or jtlv (.smv and .ltl)",
+    )
     comp.add_argument(
         "-o",
         "--output",
@@ -39,7 +56,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     comp.set_defaults(func=_compile)
 
-    conv = verbs.add_parser("convert", help="convert an LTLMoP .spec into a native project")
+    conv = verbs.add_parser(
+        "convert",
+        help="convert an LTLMoP .spec into a native project",
+        description="Convert an LTLMoP .spec (with its .regions) into a native project .yaml that compiles to the same game.",
+    )
     conv.add_argument("file", help="the LTLMoP .spec file")
     conv.add_argument("-o", "--output", required=True, help="the project .yaml to write")
     conv.add_argument(

@@ -26,14 +26,57 @@ __all__ = ("register",)
 _FORMATS = ("aut", "json", "dot")
 
 
+_EXPLAIN = (
+    "Explain why a specification has no strategy: print the diagnosis (the sentences that make "
+    "it impossible), then play the robot against the environment's winning counterstrategy, as "
+    "LTLMoP's Mopsy does: type the next values of the robot's propositions (region=porch "
+    "attack=1); a move against the robot's rules is refused with the sentences it breaks."
+)
+
+
+def _explain_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fprimepy synth explain", description=_EXPLAIN)
+    p.add_argument("spec", nargs="?", metavar="SPEC", help="the unrealizable specification")
+    p.add_argument("--slugsin", metavar="FILE", help="explain a slugs .slugsin game instead")
+    p.add_argument("--json", metavar="FILE", help="explain a JSON game (corpus format) instead")
+    p.add_argument(
+        "--semantics",
+        choices=("standard", "robotics"),
+        help="initial states: standard (slugs's default) or robotics (LTLMoP's)",
+    )
+    p.add_argument("--backend", choices=("cudd", "autoref"), help="BDD library (default: fastest)")
+    return p
+
+
+class _Help(argparse.Action):
+    """``--help``, and after ``synth explain`` the help of the explanation."""
+
+    def __init__(self, option_strings: list[str], dest: str, **kwargs: object) -> None:
+        super().__init__(option_strings, dest, nargs=0, help="show this help message and exit")
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: object,
+        option_string: str | None = None,
+    ) -> None:
+        words = getattr(namespace, "spec", None) or []
+        (_explain_parser() if words[:1] == ["explain"] else parser).print_help()
+        parser.exit()
+
+
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "synth",
         help="decide a specification's realizability and synthesize its strategy",
         description="Decide a specification's realizability and write its strategy automaton. "
         "Exit 0 realizable, 3 unrealizable, 2 bad input, 1 a strategy that fails verification "
-        "or exceeds --max-states.",
+        "or exceeds --max-states. 'fprimepy synth explain SPEC' explains an unrealizable one "
+        "(see 'fprimepy synth explain --help').",
+        add_help=False,
     )
+    p.add_argument("-h", "--help", action=_Help)
     p.add_argument(
         "spec",
         nargs="*",

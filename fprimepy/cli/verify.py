@@ -57,11 +57,11 @@ def _load_game(path: Path) -> GR1Game:
         raise InputError("no such specification file", Location(str(path)))
     suffix = path.suffix.lower()
     if suffix == ".slugsin":
-        from fprimepy.synth.slugsin_reader import read_slugsin
+        from fprimepy.formats.slugsin import read_slugsin
 
         return read_slugsin(path)
     if suffix == ".json":
-        from fprimepy.synth.json_reader import read_game_json
+        from fprimepy.formats.json_game import read_game_json
 
         return read_game_json(path)
     from fprimepy.spec import compile_path

@@ -1,8 +1,8 @@
 """The mission generator: specification -> strategy -> components and topology (and FPP export)."""
 
 from fprimepy.codegen.generate import GenerationResult, Mode, UnrealizableSpec, clean, generate
-from fprimepy.codegen.manifest import MANIFEST, Manifest, MissionEntry
 from fprimepy.codegen.team import generate_team, is_team_file, load_team
+from fprimepy.formats.manifest import MANIFEST, Manifest, MissionEntry
 
 __all__ = (
     "MANIFEST",

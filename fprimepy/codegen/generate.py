@@ -20,9 +20,8 @@ import shutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Literal
 
-from fprimepy.codegen.manifest import MANIFEST, Manifest, MissionEntry
 from fprimepy.codegen.templates import (
     MissionModel,
     action_module,
@@ -32,9 +31,12 @@ from fprimepy.codegen.templates import (
 )
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
+from fprimepy.formats import to_aut_text, to_json
+from fprimepy.formats.manifest import MANIFEST, Manifest, MissionEntry
 from fprimepy.logic import Automaton
 from fprimepy.logic.serial import formula_to_data
-from fprimepy.logic.types import Semantics
+from fprimepy.maps.export import decomposition_to_dict
+from fprimepy.pipeline import CompiledSpec, UnrealizableSpec, compile_mission, synthesize_mission
 
 __all__ = (
     "GenerationResult",
@@ -47,14 +49,6 @@ __all__ = (
 )
 
 Mode = Literal["overwrite", "append", "clean"]
-
-
-class UnrealizableSpec(InputError):
-    """The specification has no strategy; ``diagnosis`` says why (rich renderable)."""
-
-    def __init__(self, message: str, diagnosis: Any) -> None:
-        super().__init__(message)
-        self.diagnosis = diagnosis
 
 
 @dataclass
@@ -100,52 +94,9 @@ def check_folder(folder: Path) -> Manifest | None:
     return manifest
 
 
-def _strategy(
-    compiled: Any, config: Path, spec_path: Path, semantics: Semantics, verify: bool
-) -> tuple[Automaton, bool]:
-    from fprimepy.formats import read_automaton
-    from fprimepy.synth import solve
-
-    aut_path = config / "strategy.json"
-    sources = [
-        p
-        for p in (spec_path, compiled.project.spec_path, compiled.project.map_path)
-        if p is not None
-    ]
-    newest = max((Path(p).stat().st_mtime for p in sources if Path(p).exists()), default=0.0)
-    if aut_path.exists() and aut_path.stat().st_mtime > newest:
-        game = compiled.game
-        aut = read_automaton(aut_path, env_vars=game.env_vars, sys_vars=game.sys_vars)
-        return _with_encoding(aut, game.region_encoding), True
-    solution = solve(compiled.game, semantics=semantics)
-    if not solution.realizable:
-        from fprimepy.synth.diagnosis import diagnose
-
-        diagnosis = diagnose(compiled.game, semantics=semantics)
-        raise UnrealizableSpec(
-            f"{spec_path}: the specification has no strategy; nothing was generated", diagnosis
-        )
-    aut = solution.strategy()
-    if verify:
-        from fprimepy.verify import verify as check
-
-        report = check(compiled.game, aut, semantics=semantics)
-        if not report.ok:
-            raise InputError(f"{spec_path}: the synthesized strategy failed verification: {report}")
-    return aut, False
-
-
-def _with_encoding(aut: Automaton, encoding: Any) -> Automaton:
-    if aut.region_encoding is not None or encoding is None:
-        return aut
-    return Automaton(aut.env_vars, aut.sys_vars, aut.states, aut.initial, encoding, aut.meta)
-
-
 def _mission_files(
-    compiled: Any, aut: Automaton, m: MissionModel, spec_path: Path
+    compiled: CompiledSpec, aut: Automaton, m: MissionModel, spec_path: Path
 ) -> dict[str, str]:
-    from fprimepy.formats import to_aut_text, to_json
-
     project = compiled.project
     game = compiled.game
     region_names: dict[str, list[str]] = {}
@@ -189,8 +140,6 @@ def _mission_files(
         if source is not None and Path(source).exists():
             files[f"{m.name}/config/{Path(source).name}"] = Path(source).read_text(encoding="utf-8")
     if compiled.decomposition is not None:
-        from fprimepy.maps.export import decomposition_to_dict
-
         files[f"{m.name}/config/decomposition.json"] = (
             json.dumps(decomposition_to_dict(compiled.decomposition), indent=1) + "\n"
         )
@@ -218,12 +167,10 @@ def generate(
         InputError: bad specification, a folder that is not a deployment, a colliding mission name.
         UnrealizableSpec: the specification has no strategy (its ``diagnosis`` says why).
     """
-    from fprimepy.spec import compile_path
-
     if mode == "clean":
         return clean(folder)
     manifest = check_folder(folder) or Manifest()
-    compiled = compile_path(spec)
+    compiled = compile_mission(spec)
     project = compiled.project
     name = _identifier(project.name, str(spec))
     if mode == "append" and manifest.mission(name) is not None:
@@ -245,8 +192,13 @@ def generate(
         tuple(project.sensors),
         index,
     )
-    semantics = project.options.semantics
-    aut, reused = _strategy(compiled, folder / name / "config", spec, semantics, verify)
+    mission = synthesize_mission(
+        compiled,
+        spec=spec,
+        verify_strategy=verify,
+        reuse=folder / name / "config" / "strategy.json",
+    )
+    aut, reused = mission.strategy, mission.reused
     log(
         f"strategy: {len(aut)} states"
         + (" (reused: newer than the specification)" if reused else "")

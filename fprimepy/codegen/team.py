@@ -27,8 +27,9 @@ from pathlib import Path
 from typing import Any
 
 from fprimepy.codegen.generate import GenerationResult, generate, write_shared
-from fprimepy.codegen.manifest import Manifest
 from fprimepy.errors import InputError, Location
+from fprimepy.formats.manifest import Manifest
+from fprimepy.pipeline import load_project
 from fprimepy.topology.yamlsource import load_yaml, location_of
 
 __all__ = ("TeamMission", "generate_team", "is_team_file", "load_team")
@@ -99,8 +100,6 @@ def generate_team(
     Raises:
         InputError: a bad team file or link (file:line), or any error of :func:`generate`.
     """
-    from fprimepy.spec import load_project
-
     missions, links, raw = load_team(path)
     source = str(path)
     projects = [load_project(m.spec) for m in missions]

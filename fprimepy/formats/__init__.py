@@ -4,6 +4,13 @@ Strategy automata: LTLMoP's ``.aut`` (:mod:`.aut`), fprimepy's JSON (:mod:`.stra
 Graphviz DOT pictures (:mod:`.dot`, written only); :mod:`.strategy_files` picks one by extension.
 The layer depends on :mod:`fprimepy.logic` only, so that the solver, the simulator and the
 on-board executor read the same files through one module.
+
+Games and specifications, imported by module (so that reading an automaton on board does not load
+the grammar): slugs's ``.slugsin`` (:mod:`.slugsin`), the JSON game (:mod:`.json_game`), JTLV's
+``.smv``/``.ltl`` pair (:mod:`.jtlv`), LTLMoP's ``.spec`` project file (:mod:`.ltlmop_spec`), and
+the one infix LTL grammar they and :mod:`fprimepy.spec` share (:mod:`.infix`,
+``ltl_formula.lark``). LTLMoP's ``.regions`` maps are read and written by
+:mod:`fprimepy.maps.ltlmop_regions`, next to the map types.
 """
 
 from fprimepy.formats.aut import (

@@ -32,13 +32,13 @@ from rich.console import Console, RenderableType
 from rich.table import Table
 from rich.text import Text
 
-from fprimepy.console.records import event_text, time_text
 from fprimepy.core.events import python_format
 from fprimepy.core.fw import CmdResponse, EventRecord, Severity, TlmRecord
 from fprimepy.errors import InputError
 from fprimepy.gds.codec import convert_argument, encode_args, split_arguments
 from fprimepy.gds.completion import VERBS, CommandCompleter
 from fprimepy.gds.dictionary import CommandDef, Dictionary
+from fprimepy.gds.records import event_text, time_text
 from fprimepy.gds.runlog import EventFilter, RunLog
 from fprimepy.gds.sequence import load_sequence, run_sequence
 

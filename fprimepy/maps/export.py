@@ -11,7 +11,7 @@ import yaml
 
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
-from fprimepy.maps.ltlmop_writer import regions_text
+from fprimepy.maps.ltlmop_regions import regions_text
 from fprimepy.maps.types import Decomposition
 
 __all__ = ("DECOMPOSITION_SUFFIXES", "decomposition_to_dict", "write_decomposition")

@@ -7,7 +7,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from fprimepy.errors import InputError, Location
-from fprimepy.maps.ltlmop_format import read_regions
+from fprimepy.maps.ltlmop_regions import read_regions
 from fprimepy.maps.native_format import read_geojson, read_yaml
 from fprimepy.maps.types import RegionMap
 

@@ -10,7 +10,7 @@
 Vehicles (:class:`Quadrotor` with an altitude, :class:`GroundVehicle`) follow routes through the
 adjacency graph of free pieces, never entering the regions they avoid. The simulator's components
 (Start, Move, the actions, each robot's stepping) are in ``fprimepy.components.sim``. Pictures are drawn by
-:mod:`fprimepy.sim.render`; the thesis's missions as demonstrations are in :mod:`fprimepy.sim.demos`.
+:mod:`fprimepy.sim.render`; the thesis's missions as demonstrations are in :mod:`fprimepy.demos`.
 ``fprimepy run`` simulates the robots of a team generated with ``--nodes``, on each robot's node, and
 plays its scenario on the ground node (:mod:`fprimepy.sim.live`).
 """

@@ -26,11 +26,13 @@ from typing import Any
 
 import yaml
 
-from fprimepy.codegen.manifest import Manifest
 from fprimepy.core.fw import EventRecord
 from fprimepy.errors import InputError, Location
+from fprimepy.formats import read_automaton
+from fprimepy.formats.manifest import Manifest
 from fprimepy.logic import Automaton
 from fprimepy.maps import Decomposition
+from fprimepy.pipeline import mission_decomposition
 from fprimepy.sim.scenario import RobotSetup, Scenario
 from fprimepy.sim.vehicles import GroundVehicle, Quadrotor, Vehicle
 from fprimepy.sim.world import EnvChange, World
@@ -133,9 +135,6 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
     Raises:
         InputError: if ``folder`` is not a generated deployment, or a mission has no map.
     """
-    from fprimepy.formats import read_automaton
-    from fprimepy.spec import compile_path
-
     manifest = _manifest(folder)
     robots = []
     for entry in manifest.missions:
@@ -145,8 +144,8 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
         config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
         # the deployment's own copy of the specification, so that the map matches the strategy
         copy = config_dir / Path(entry.spec).name
-        compiled = compile_path(copy if copy.is_file() else Path(entry.spec))
-        if compiled.decomposition is None:
+        decomposition = mission_decomposition(copy if copy.is_file() else Path(entry.spec))
+        if decomposition is None:
             raise InputError(
                 f"mission {entry.title} has no map; the simulator needs one", Location(entry.spec)
             )
@@ -164,7 +163,7 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
                 entry.title,
                 tuple(config["sensors"]),
                 tuple((a, config["kinds"][a]) for a in config["actions"]),
-                compiled.decomposition,
+                decomposition,
                 aut,
                 piece,
             )

@@ -43,7 +43,7 @@ class CompiledSpec:
 
     def ltl_table(self) -> Table:
         """Each sentence with the conjuncts it became (infix, ``x'`` for the next value)."""
-        from fprimepy.spec.json_game import infix
+        from fprimepy.formats.infix import to_infix as infix
         from fprimepy.spec.readable import readable
 
         table = Table(title=f"{self.project.name}: sentences and their LTL", show_lines=True)

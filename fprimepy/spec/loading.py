@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import cast
 
 from fprimepy.errors import InputError, Location
-from fprimepy.spec.ltlmop_file import LtlmopSpec, read_spec_file
+from fprimepy.formats.ltlmop_spec import LtlmopSpec, read_spec_file
 from fprimepy.spec.project import Action, Options, ParserKind, Project, SourceText
 from fprimepy.spec.project_yaml import read_project_yaml
 

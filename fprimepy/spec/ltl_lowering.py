@@ -10,10 +10,10 @@ import difflib
 from collections.abc import Callable
 
 from fprimepy.errors import InputError, Location
+from fprimepy.formats.infix import TemporalKind, parse_ltl
 from fprimepy.logic.formula import Formula, Var
 from fprimepy.logic.game import Part
 from fprimepy.spec.compiled import SentenceInfo
-from fprimepy.spec.infix import TemporalKind, parse_ltl
 from fprimepy.spec.lowering import Vocabulary
 from fprimepy.spec.project import Project
 

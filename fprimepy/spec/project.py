@@ -2,7 +2,7 @@
 
 Three inputs give a :class:`Project`:
 
-* an LTLMoP ``.spec`` file (:mod:`fprimepy.spec.ltlmop_file`);
+* an LTLMoP ``.spec`` file (:mod:`fprimepy.formats.ltlmop_spec`);
 * the native YAML project::
 
       name: rescap

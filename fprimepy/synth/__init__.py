@@ -6,6 +6,9 @@ Jobstmann, Piterman, Pnueli and Sa'ar (JCSS 2012) on ``dd.cudd`` (or ``dd.autore
 (``cpre``, ``attractor``, ``winning_set``, ...) are in :mod:`fprimepy.synth.fixpoint`.
 """
 
+from fprimepy.formats.infix import parse_infix
+from fprimepy.formats.json_game import parse_game_json, read_game_json
+from fprimepy.formats.slugsin import parse_slugsin, read_slugsin
 from fprimepy.synth.backend import BACKENDS, Backend, open_backend
 from fprimepy.synth.fixpoint import (
     GoalLayers,
@@ -19,8 +22,6 @@ from fprimepy.synth.fixpoint import (
     solve_fixpoint,
     winning_set,
 )
-from fprimepy.synth.json_reader import parse_game_json, parse_infix, read_game_json
-from fprimepy.synth.slugsin_reader import parse_slugsin, read_slugsin
 from fprimepy.synth.solver import SEMANTICS, Solution, SolveStats, Unrealizable, solve
 from fprimepy.synth.strategy import SymbolicStrategy, build_strategy, enumerate_automaton
 from fprimepy.synth.symbolic import SymbolicGame, build_symbolic, prime_name

@@ -255,9 +255,12 @@ def _check_direct(c: ConnectionSpec, models: dict[str, ComponentModel], source: 
             f"connection {c}: {c.target}.{c.target_port} has {inp.size} port(s)", where
         )
     if out.port_type is not inp.port_type:
+        a, b = out.port_type.__qualname__, inp.port_type.__qualname__
+        if a == b:  # two port types of one name: say where each is defined
+            a, b = (f"{t.__module__}.{t.__qualname__}" for t in (out.port_type, inp.port_type))
         raise InputError(
-            f"connection {c}: port type mismatch: {c.source}.{c.source_port} is {out.port_type.__name__}, "
-            f"{c.target}.{c.target_port} is {inp.port_type.__name__}",
+            f"connection {c}: port type mismatch: {c.source}.{c.source_port} is {a}, "
+            f"{c.target}.{c.target_port} is {b}",
             where,
         )
     return Connection(

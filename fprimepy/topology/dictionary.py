@@ -9,6 +9,7 @@ only its dictionary file), rebuilding enum types as :class:`enum.IntEnum` classe
 
 from __future__ import annotations
 
+import builtins
 import difflib
 import enum
 import json
@@ -75,7 +76,7 @@ class Arg:
     type: Any
 
     @property
-    def enum(self) -> type[enum.IntEnum] | None:
+    def enum(self) -> builtins.type[enum.IntEnum] | None:  # the field `type` hides the builtin here
         py = base_type(self.type)
         return py if isinstance(py, type) and issubclass(py, enum.IntEnum) else None
 

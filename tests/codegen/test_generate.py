@@ -11,8 +11,8 @@ from fprimepy import CmdResponse, EventRecord, VirtualClock
 from fprimepy.cli import main
 from fprimepy.codegen import MANIFEST, generate
 from fprimepy.codegen.generate import clean
-from fprimepy.codegen.manifest import Manifest
 from fprimepy.errors import InputError
+from fprimepy.formats.manifest import Manifest
 from fprimepy.topology import Deployment, load_topology
 
 ROOT = Path(__file__).resolve().parents[2]

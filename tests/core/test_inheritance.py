@@ -150,7 +150,7 @@ def test_command_override_with_other_arguments_is_an_error() -> None:
     with pytest.raises(DefinitionError, match="overrides command PING with other arguments"):
 
         class Wrong(Base):
-            def PING(self, m: int) -> None:  # type: ignore[override]
+            def PING(self, m: int) -> None:
                 pass
 
 

@@ -85,7 +85,10 @@ def test_filters_and_scroll_back_choose_the_visible_events(ref_dict: Dictionary)
         severity = Severity.WARNING_HI if i % 5 == 0 else Severity.ACTIVITY_HI
         instance = "counter" if i % 2 else "cmdDisp"
         state.add_event(EventRecord(i, instance, f"E{i}", severity, Time(i), (), f"text {i}"))
-    shown = lambda: [t.plain.split()[-1] for t in state.visible(4)]  # noqa: E731
+
+    def shown() -> list[str]:
+        return [t.plain.split()[-1] for t in state.visible(4)]
+
     assert shown() == ["6", "7", "8", "9"]
     state.scroll = 3
     assert shown() == ["3", "4", "5", "6"]

@@ -1,4 +1,4 @@
-"""Paths and map builders shared by the maps tests (imported as ``mapkit``)."""
+"""Paths and map builders shared by the maps tests."""
 
 from __future__ import annotations
 

@@ -6,10 +6,10 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from mapkit import CORPUS, CORPUS_MAPS, SPECS
 
 from fprimepy.errors import InputError
 from fprimepy.maps import as_pieces, decompose, load_map
+from tests.maps.mapkit import CORPUS, CORPUS_MAPS, SPECS
 
 Write = Callable[[str, str], Path]
 

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-from mapkit import rect, square_map
 
 from fprimepy.errors import InputError
 from fprimepy.maps import between, decompose, near, within
+from tests.maps.mapkit import rect, square_map
 
 
 def test_near_grows_the_region_by_fifty_units_and_is_named_like_ltlmop() -> None:

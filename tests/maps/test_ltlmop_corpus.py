@@ -18,10 +18,10 @@ import re
 from pathlib import Path
 
 import pytest
-from mapkit import CORPUS
 from shapely.ops import unary_union
 
 from fprimepy.maps import OTHERS, RegionMap, between, decompose, load_map, within
+from tests.maps.mapkit import CORPUS
 from tests.shared import shared_glob
 
 DECOMPOSED_SPECS = [

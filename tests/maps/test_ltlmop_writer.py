@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from mapkit import CORPUS, SPECS
 
 from fprimepy.maps import as_pieces, decompose, load_map
 from fprimepy.maps.export import write_decomposition
+from tests.maps.mapkit import CORPUS, SPECS
 
 
 @pytest.mark.usefixtures("corpus")

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 import yaml
-from mapkit import CORPUS, SPECS
 
 from fprimepy.cli import main
+from tests.maps.mapkit import CORPUS, SPECS
 
 RESCAP = str(SPECS / "rescap" / "map.yaml")
 

@@ -6,7 +6,6 @@ import itertools
 import random
 
 import pytest
-from mapkit import SPECS, poly, rect, square_map
 from shapely.affinity import rotate, translate
 from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
@@ -14,6 +13,7 @@ from shapely.ops import unary_union
 from fprimepy.errors import InputError
 from fprimepy.maps import OTHERS, Decomposition, Region, as_pieces, decompose, load_map
 from fprimepy.maps.convex import is_convex
+from tests.maps.mapkit import SPECS, poly, rect, square_map
 
 
 def assert_partition(decomposition: Decomposition, area: float) -> None:

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from mapkit import CORPUS, SPECS
 from matplotlib.image import imread
 
 from fprimepy.errors import InputError
 from fprimepy.maps import between, decompose, load_map, render_map
+from tests.maps.mapkit import CORPUS, SPECS
 
 
 def test_rescap_picture_has_two_coloured_panels(tmp_path: Path) -> None:

@@ -5,13 +5,13 @@ from __future__ import annotations
 import io
 
 import pytest
-from mapkit import rect, square_map
 from rich.console import Console
 from shapely.geometry import box
 
 import fprimepy.maps
 from fprimepy.errors import InputError
 from fprimepy.maps import Region, RegionMap, decompose
+from tests.maps.mapkit import rect, square_map
 
 WORLD = square_map(
     rect("a", 0, 0, 6, 10), rect("b", 4, 0, 10, 10), rect("rock", 8, 8, 10, 10, obstacle=True)
@@ -19,11 +19,10 @@ WORLD = square_map(
 
 
 def render(thing: object) -> str:
-    console = Console(file=io.StringIO(), width=80, color_system=None)
+    buffer = io.StringIO()
+    console = Console(file=buffer, width=80, color_system=None)
     console.print(thing)
-    output = console.file.getvalue()
-    assert isinstance(output, str)
-    return output
+    return buffer.getvalue()
 
 
 def test_region_map_renders_as_a_table() -> None:

@@ -83,4 +83,4 @@ def test_the_transport_codec_carries_the_zero_member(dictionary: Dictionary) -> 
     sensor = _sensor(dictionary)
     codec = PortCodec(EnvSet)
     assert codec.decode_args(codec.encode_args(("enemy", False))) == ("enemy", False)
-    assert sensor.enemy == 0 and not sensor.enemy  # the member the lookups once dropped
+    assert sensor["enemy"] == 0 and not sensor["enemy"]  # the member the lookups once dropped

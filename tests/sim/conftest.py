@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from fprimepy.core.fw import EventRecord
+from fprimepy.demos import run_demo
 from fprimepy.sim import SimulationResult
-from fprimepy.sim.demos import run_demo
 
 _STATE = re.compile(
     r"State #(\d+) === @Sensor: (.*); @Action: (.*); @Customs: (.*); @Region: (\w+)(?:\((.*)\))?\.$"
@@ -58,9 +58,9 @@ class Run:
     out: Path
 
 
-def _run(tmp_path_factory: pytest.TempPathFactory, name: str, **options: bool) -> Run:
+def _run(tmp_path_factory: pytest.TempPathFactory, name: str, *, trajectories: bool) -> Run:
     out = tmp_path_factory.mktemp(name)
-    return Run(run_demo(name, out, gif=False, strategy=False, **options), out)
+    return Run(run_demo(name, out, gif=False, strategy=False, trajectories=trajectories), out)
 
 
 @pytest.fixture(scope="session")

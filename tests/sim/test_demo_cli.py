@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
-from PIL import Image
+from PIL import GifImagePlugin, Image
 
 from fprimepy.cli import main
 
@@ -43,6 +43,7 @@ def test_demo_alarm_prints_the_log_and_writes_every_file(
     ]
     assert any(e["event"] == "SIGNAL_SENT" and e["component"] == "patrolExecutor" for e in events)
     with Image.open(out / "run.gif") as gif:
+        assert isinstance(gif, GifImagePlugin.GifImageFile)
         assert gif.n_frames == 71  # one a second of the 70 s scenario, and t = 0
         gif.seek(35)
         assert gif.size[0] >= 500
@@ -59,7 +60,7 @@ def test_an_unknown_demo_exits_two_with_the_closest_name(
 def test_any_mission_file_runs_with_a_scenario_and_duration_given(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from fprimepy.sim.demos import SPECS
+    from fprimepy.demos import SPECS
 
     monkeypatch.setenv("COLUMNS", "200")
     scenario = tmp_path / "mine.yaml"
@@ -96,7 +97,7 @@ def test_any_mission_file_runs_with_a_scenario_and_duration_given(
 def test_a_mission_file_without_a_scenario_is_refused(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from fprimepy.sim.demos import SPECS
+    from fprimepy.demos import SPECS
 
     spec = str(SPECS / "rescar" / "rescar.yaml")
     assert main(["demo", spec, "--out", str(tmp_path / "x")]) == 2
@@ -104,7 +105,7 @@ def test_a_mission_file_without_a_scenario_is_refused(
 
 
 def test_real_time_follows_the_wall_clock(tmp_path: Path) -> None:
-    from fprimepy.sim.demos import run_demo
+    from fprimepy.demos import run_demo
 
     ground = tmp_path / "ground.yaml"  # no take-off to wait for: a ground robot starts in 1 s
     ground.write_text(
@@ -119,7 +120,7 @@ def test_real_time_follows_the_wall_clock(tmp_path: Path) -> None:
 
 
 def test_a_run_shorter_than_the_take_off_ends_once_the_drones_are_up(tmp_path: Path) -> None:
-    from fprimepy.sim.demos import run_demo
+    from fprimepy.demos import run_demo
 
     result = run_demo("rescap", tmp_path, duration=3, trajectories=False, gif=False, strategy=False)
     (up,) = result.events_named("STARTFINISHED")

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from fprimepy.cli import main
-from fprimepy.codegen.manifest import Manifest
+from fprimepy.formats.manifest import Manifest
 from fprimepy.sim.live import live_simulation
 from fprimepy.topology import load_topology
 

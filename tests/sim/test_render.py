@@ -6,9 +6,9 @@ from pathlib import Path
 
 from PIL import Image
 
+from fprimepy.demos import SPECS
 from fprimepy.logic import Automaton, AutState
 from fprimepy.sim import GroundVehicle, World
-from fprimepy.sim.demos import SPECS
 from fprimepy.sim.render import render_photo, render_strategy, render_trajectories
 from fprimepy.spec import compile_path
 

@@ -17,14 +17,14 @@ SPECS = Path(__file__).resolve().parents[2] / "specs"
 
 @pytest.fixture(scope="module")
 def rescap_map() -> Decomposition:
-    d = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
+    d: Decomposition | None = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
     assert d is not None
     return d
 
 
 @pytest.fixture(scope="module")
 def landmine_map() -> Decomposition:
-    d = compile_path(SPECS / "landmine" / "landmine.yaml").decomposition
+    d: Decomposition | None = compile_path(SPECS / "landmine" / "landmine.yaml").decomposition
     assert d is not None
     return d
 

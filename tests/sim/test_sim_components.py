@@ -7,13 +7,20 @@ from pathlib import Path
 import pytest
 
 from fprimepy.components.sim import SimSyncAction, SimUninterruptibleAction, make_behaviour
+from fprimepy.demos import SPECS
 from fprimepy.errors import InputError
+from fprimepy.maps import Decomposition
 from fprimepy.sim import GroundVehicle, World
-from fprimepy.sim.demos import SPECS
 from fprimepy.spec import compile_path
 
-MAP = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
-assert MAP is not None
+
+def _rescap_map() -> Decomposition:
+    d: Decomposition | None = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
+    assert d is not None
+    return d
+
+
+MAP = _rescap_map()
 
 
 def _world() -> World:

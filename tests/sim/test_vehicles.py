@@ -7,12 +7,20 @@ from pathlib import Path
 
 import pytest
 
+from fprimepy.maps import Decomposition
 from fprimepy.sim import GroundVehicle, Quadrotor, World
 from fprimepy.spec import compile_path
 
 SPECS = Path(__file__).resolve().parents[2] / "specs"
-MAP = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
-assert MAP is not None
+
+
+def _rescap_map() -> Decomposition:
+    d: Decomposition | None = compile_path(SPECS / "rescap" / "rescap.yaml").decomposition
+    assert d is not None
+    return d
+
+
+MAP = _rescap_map()
 
 
 async def test_a_vehicle_moves_at_its_top_speed_and_resolves_its_arrival() -> None:

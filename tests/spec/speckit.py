@@ -10,6 +10,7 @@ import itertools
 import random
 from collections.abc import Iterable, Sequence
 
+from fprimepy.formats.infix import parse_ltl
 from fprimepy.logic.formula import And, Const, Formula, Next, Not, Or, Var, evaluate, variables
 from fprimepy.logic.game import GR1Game, Part
 from fprimepy.spec import (
@@ -23,7 +24,6 @@ from fprimepy.spec import (
     make_encoding,
 )
 from fprimepy.spec.formulas import push_next
-from fprimepy.spec.infix import parse_ltl
 
 LINE = ("r1", "r2", "r3", "r4", "r5")
 
@@ -81,7 +81,7 @@ def reference(part: Part, ltl: str) -> set[tuple[Part, Formula]]:
     for kind, formula in conjuncts:
         name = f"{side}_{kind}" if kind != "init" else f"{side}_init"
         assert name == part, (name, part, ltl)
-        parts.append((part, formula))  # type: ignore[arg-type]
+        parts.append((part, formula))
     return normalise(parts)
 
 

@@ -103,7 +103,7 @@ def test_check_ltl_prints_each_sentence_with_its_formulas(
 
 @pytest.mark.usefixtures("corpus")
 def test_readable_formulas_name_regions_and_stay() -> None:
-    from fprimepy.spec.json_game import infix
+    from fprimepy.formats.infix import to_infix as infix
     from fprimepy.spec.readable import readable
 
     compiled = compile_path(str(FIREFIGHTING))

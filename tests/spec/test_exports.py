@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from fprimepy import synth
-from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, Var, conj
+from fprimepy.formats.infix import parse_ltl
+from fprimepy.logic.formula import Formula, conj
 from fprimepy.logic.game import PARTS
 from fprimepy.spec import (
     compile_path,
@@ -19,8 +20,6 @@ from fprimepy.spec import (
     write_jtlv,
     write_slugsin,
 )
-from fprimepy.spec.infix import parse_ltl
-from fprimepy.spec.slugsin import prefix
 from tests.shared import shared_glob, shared_path
 from tests.spec.speckit import compile_text, equivalent, parse_prefix, read_slugsin
 
@@ -34,16 +33,6 @@ SECTION_OF = {
     "env_liveness": "ENV_LIVENESS",
     "sys_liveness": "SYS_LIVENESS",
 }
-
-
-def test_prefix_notation_of_each_operator() -> None:
-    a, b = Var("a"), Var("b")
-    assert prefix(And((a, Not(b), Next(a)))) == "& a & ! b a'"
-    assert prefix(Or((a, b))) == "| a b"
-    assert prefix(Implies(a, Next(b))) == "| ! a b'"
-    assert prefix(Iff(a, b)) == "! ^ a b"
-    assert prefix(Next(And((a, b)))) == "& a' b'"
-    assert prefix(conj([])) == "1"
 
 
 @pytest.mark.usefixtures("corpus")

@@ -3,11 +3,11 @@
 
 from __future__ import annotations
 
+from fprimepy.formats.infix import parse_ltl
+from fprimepy.formats.jtlv import game_to_ltl
 from fprimepy.logic.formula import TRUE, Formula
 from fprimepy.logic.game import Part
 from fprimepy.spec import Regions, make_encoding
-from fprimepy.spec.infix import parse_ltl
-from fprimepy.spec.jtlv import game_to_ltl
 from tests.spec.speckit import compile_text, equivalent, normalise
 
 DEMO = """\

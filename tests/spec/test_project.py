@@ -10,35 +10,10 @@ import pytest
 from fprimepy.errors import InputError
 from fprimepy.logic.formula import Iff, Implies, Next, Not, Var, evaluate
 from fprimepy.spec import Action, compile_path, load_project, project_to_yaml
-from fprimepy.spec.ltlmop_file import read_spec_file
 from tests.shared import shared_path
 
 CORPUS = shared_path("corpus/ltlmop")
 FIREFIGHTING = CORPUS / "firefighting" / "firefighting.spec"
-
-
-@pytest.mark.usefixtures("corpus")
-def test_spec_file_sections_options_and_enabled_propositions() -> None:
-    spec = read_spec_file(FIREFIGHTING)
-    assert spec.sensors == (("fire", False), ("person", True), ("hazardous_item", True))
-    assert spec.enabled_actions == ("pick_up", "drop", "radio")
-    assert spec.customs == ("carrying_item",)
-    assert spec.option("parser") == "structured"
-    assert spec.flag("decompose") and spec.flag("convexify") and not spec.flag("fastslow")
-    assert spec.flag("use_region_bit_encoding")
-    assert spec.region_path == CORPUS / "firefighting" / "floorplan.regions"
-    assert spec.region_mapping["living"] == ("p4",)
-    assert spec.region_mapping["others"] == ()
-    assert spec.config_name == "Basic Simulation"
-
-
-@pytest.mark.usefixtures("corpus")
-def test_spec_text_keeps_the_line_numbers_of_the_file() -> None:
-    spec = read_spec_file(FIREFIGHTING)
-    lines = FIREFIGHTING.read_text().splitlines()
-    for number, text in spec.spec_lines:
-        assert lines[number - 1] == text
-    assert (50, "Env starts with false") in spec.spec_lines
 
 
 @pytest.mark.usefixtures("corpus")

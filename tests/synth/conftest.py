@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from synth_helpers import Checker, check_automaton
+
+from tests.synth.synth_helpers import Checker, check_automaton
 
 
 @pytest.fixture

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from synth_helpers import CORPUS
 
 from fprimepy.cli import main
 from fprimepy.formats import read_automaton
+from tests.synth.synth_helpers import CORPUS
 
 GRID = CORPUS / "grid_4x4_k2.slugsin"
 UNREAL = CORPUS / "grid_4x4_k2_unreal.slugsin"

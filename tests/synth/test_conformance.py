@@ -7,11 +7,11 @@ the medium ones) pin the corpus README's verdicts.
 from __future__ import annotations
 
 import pytest
-from synth_helpers import CORPUS, Checker, make_game
 
 from fprimepy.errors import InputError
 from fprimepy.logic import GR1Game
 from fprimepy.synth import BACKENDS, build_symbolic, read_game_json, read_slugsin, solve
+from tests.synth.synth_helpers import CORPUS, Checker, make_game
 
 HAND_GAMES: dict[str, tuple[GR1Game, bool, bool]] = {
     # name: (game, standard verdict, robotics verdict)

@@ -26,7 +26,8 @@ def cases() -> list[tuple[str, list[str]]]:
     """The ``##Title`` blocks of the Spec section, each with its sentences uncommented."""
     body = SIMPLE.read_text().partition(SPEC_HEADER)[2]
     found: list[tuple[str, list[str]]] = []
-    title, lines = "", []
+    title = ""
+    lines: list[str] = []
     for raw in body.splitlines():
         if raw.startswith("##"):
             if title and lines:

@@ -6,7 +6,6 @@ import io
 
 import pytest
 from rich.console import Console
-from synth_helpers import CORPUS, make_game
 
 from fprimepy.logic import GR1Game
 from fprimepy.synth import (
@@ -19,6 +18,7 @@ from fprimepy.synth import (
     winning_set,
 )
 from fprimepy.synth.progress import FixpointProgress
+from tests.synth.synth_helpers import CORPUS, make_game
 
 
 def door_game(*, env_opens_door: bool) -> GR1Game:

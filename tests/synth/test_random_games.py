@@ -11,7 +11,6 @@ import itertools
 import random
 
 import pytest
-from synth_helpers import Checker
 
 from fprimepy.logic import (
     TRUE,
@@ -28,6 +27,7 @@ from fprimepy.logic import (
 )
 from fprimepy.logic.formula import evaluate
 from fprimepy.synth import Semantics, solve
+from tests.synth.synth_helpers import Checker
 
 State = tuple[bool, ...]
 

@@ -6,10 +6,10 @@ import json
 from pathlib import Path
 
 import pytest
-from synth_helpers import CORPUS, Checker, make_game
 
 from fprimepy.logic import GR1Game
 from fprimepy.synth import Unrealizable, read_slugsin, solve
+from tests.synth.synth_helpers import CORPUS, Checker, make_game
 
 
 def door_game() -> GR1Game:

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import pytest
-from synth_helpers import CORPUS, make_game
 
 from fprimepy.errors import InputError
 from fprimepy.logic import And, Conjunct, GR1Game, Next, Not, Or, Var
 from fprimepy.synth import build_symbolic, open_backend, read_slugsin, solve
 from fprimepy.synth.symbolic import FormulaBuilder
+from tests.synth.synth_helpers import CORPUS, make_game
 
 
 def test_state_goal_is_read_in_the_next_state() -> None:

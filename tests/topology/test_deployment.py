@@ -10,6 +10,7 @@ import pytest
 
 from fprimepy import CmdResponse, EventRecord, ParamValid, VirtualClock
 from fprimepy.topology import Deployment, StartError, load_topology
+from tests.core.parts import Sink, Source
 
 REF = Path(__file__).resolve().parents[2] / "topologies" / "ref.yaml"
 
@@ -142,6 +143,8 @@ async def test_a_raising_handler_is_an_event_and_the_rest_keeps_running(tmp_path
     dep.on_event(seen.append)
     async with dep.running():
         src, sink = dep["src"], dep["sink"]
+        assert isinstance(src, Source)
+        assert isinstance(sink, Sink)
         for i in range(10):
             src.out[0](i)
             src.out[1](i)
@@ -149,7 +152,7 @@ async def test_a_raising_handler_is_an_event_and_the_rest_keeps_running(tmp_path
     faults = [e for e in seen if e.name == "HandlerFault"]
     assert len(faults) == 10
     assert faults[0].text == "sink.explode raised RuntimeError: bad value 0"
-    assert sink.got == [("strict", i) for i in range(10)]  # type: ignore[attr-defined]
+    assert sink.got == [("strict", i) for i in range(10)]
 
 
 async def test_fatal_policy_makes_a_fault_end_the_deployment(tmp_path: Path) -> None:
@@ -158,7 +161,9 @@ async def test_fatal_policy_makes_a_fault_end_the_deployment(tmp_path: Path) -> 
     dep = Deployment(load_topology(path))
     with pytest.raises(ExceptionGroup) as info:
         async with dep.running():
-            dep["src"].out[1](1)
+            src = dep["src"]
+            assert isinstance(src, Source)
+            src.out[1](1)
             await dep.clock.sleep(0.1)
     assert info.group_contains(RuntimeError, match="bad value 1")
 

@@ -133,3 +133,25 @@ connections:
     assert str(error_of(path)) == (
         f"{path}:6: cycle of synchronous calls: a -> b -> a (each call would wait on the next forever)"
     )
+
+
+def test_port_types_of_one_name_are_told_apart_by_their_modules(tmp_path: Path) -> None:
+    (tmp_path / "userports").mkdir()
+    (tmp_path / "userports" / "__init__.py").write_text(
+        "from fprimepy import F32, PassiveComponent, Port, sync_input\n\n\n"
+        "class Value(Port):\n    value: F32\n\n\n"
+        "class Sink(PassiveComponent):\n"
+        "    @sync_input(Value)\n"
+        "    def inp(self, index: int, value: float) -> None: ...\n"
+    )
+    text = (
+        HEAD
+        + "  gen:  {class: fprimepy.components.demo.SignalGen, base_id: 0x3000, queue_size: 4}\n"
+    )
+    text += "  sink: {class: userports.Sink, base_id: 0x4000}\n"
+    text += "connections:\n  - gen.valueOut -> sink.inp\n" + PATTERNS
+    err = str(error_of(write(tmp_path, text)))
+    assert err.endswith(
+        "port type mismatch: gen.valueOut is fprimepy.components.demo.signal_gen.Value, "
+        "sink.inp is userports.Value"
+    )

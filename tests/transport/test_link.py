@@ -11,6 +11,8 @@ from typing import Any
 
 import pytest
 
+from fprimepy.components.demo import Counter
+from fprimepy.components.svc import CommandDispatcher, PrmDb
 from fprimepy.core.fw import CmdResponse, ParamValid
 from fprimepy.core.types import U32, serialize
 from fprimepy.topology import Deployment, load_topology
@@ -22,6 +24,7 @@ from fprimepy.transport import (
     plan_node,
 )
 from tests.transport.conftest import event_texts, until
+from tests.transport.parts import Server
 
 
 async def test_sync_call_returns_the_remote_handlers_result(node: Any) -> None:
@@ -74,13 +77,16 @@ async def test_queue_full_on_arrival_applies_the_receiving_ports_drop_policy(nod
         for i in range(200):
             a["client"].countOut[0](i)
         server = b["server"]
+        assert isinstance(server, Server)
 
         def settled() -> bool:
             stats = server.statistics()
+            assert stats is not None
             return stats.depth == 0 and len(server.counts) + stats.dropped == 200
 
         await until(settled)
-        assert server.statistics().dropped > 0
+        stats = server.statistics()
+        assert stats is not None and stats.dropped > 0
         assert server.counts == sorted(server.counts)
 
 
@@ -195,10 +201,14 @@ async def test_commands_cross_nodes_and_register_again_with_a_restarted_dispatch
     start = 0x1000  # simManager.START, registered from node b
     async with run("b", wait=False):
         async with run("a") as (a, _):
-            await until(lambda: start in a["cmdDisp"].table)
+            dispatcher = a["cmdDisp"]
+            assert isinstance(dispatcher, CommandDispatcher)
+            await until(lambda: start in dispatcher.table)
             assert await asyncio.wait_for(a.command(start), 5.0) == CmdResponse.OK
         async with run("a") as (a, _):  # a new dispatcher: b registers its commands again
-            await until(lambda: start in a["cmdDisp"].table)
+            new_dispatcher = a["cmdDisp"]
+            assert isinstance(new_dispatcher, CommandDispatcher)
+            await until(lambda: start in new_dispatcher.table)
             assert await asyncio.wait_for(a.command(start), 5.0) == CmdResponse.OK
 
 
@@ -206,14 +216,20 @@ async def test_parameters_come_from_the_remote_database_or_default_while_it_is_a
     services: Runner,
 ) -> None:
     async with services("b", wait=False) as (b, _):
-        assert b["counter"].STEP.value == 1
-        assert b["counter"].STEP.valid == ParamValid.DEFAULT
+        counter = b["counter"]
+        assert isinstance(counter, Counter)
+        assert counter.STEP.value == 1
+        assert counter.STEP.valid == ParamValid.DEFAULT
         [text] = event_texts(b, "PARAM_DEFAULTS")
         assert text.startswith("[b] counter.prmGetOut[0] read no parameter, the defaults are used")
     async with services("a", wait=False) as (a, _):
-        a["prmDb"].table[0x2000] = serialize(U32, 5)
+        prm_db = a["prmDb"]
+        assert isinstance(prm_db, PrmDb)
+        prm_db.table[0x2000] = serialize(U32, 5)
         async with services("b") as (b, _):
-            assert (b["counter"].STEP.value, b["counter"].STEP.valid) == (5, ParamValid.VALID)
+            counter = b["counter"]
+            assert isinstance(counter, Counter)
+            assert (counter.STEP.value, counter.STEP.valid) == (5, ParamValid.VALID)
             assert event_texts(b, "PARAM_DEFAULTS") == []
 
 

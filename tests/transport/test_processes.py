@@ -18,6 +18,7 @@ from fprimepy.topology import Deployment, load_topology
 from fprimepy.transport import CallTimeoutError, NodeConfig, NodeLink, plan_node
 from tests.transport.conftest import PAIR, free_port
 from tests.transport.nodes import NodeProcess, processes
+from tests.transport.parts import Client
 
 WATCHED = ("SIGNAL_SENT", "ENV_UPDATE")
 LINE = re.compile(r"^\S+ \S+\s+(\w+)\.(\w+): (.*)$")
@@ -262,9 +263,11 @@ def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(tmp_path: Path) -
             )
             link = NodeLink(topology, plan, config)
             dep = Deployment(topology, instances=plan.instances, connector=link.attach)
+            client = dep["client"]
+            assert isinstance(client, Client)
             async with link, dep.running():
                 assert await link.wait_for_peers(15.0)
-                assert dep["client"].addOut(1, 2) == 3
+                assert client.addOut(1, 2) == 3
                 peer.proc.send_signal(signal.SIGSTOP)  # present, but answers nothing
                 try:
                     start = time.monotonic()
@@ -272,12 +275,12 @@ def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(tmp_path: Path) -
                         CallTimeoutError,
                         match=r"server\.addIn\[0\] on node b: no reply within 0.5 s",
                     ):
-                        dep["client"].addOut(1, 2)
+                        client.addOut(1, 2)
                     assert time.monotonic() - start < 1.5
                 finally:
                     peer.proc.send_signal(signal.SIGCONT)
                 await asyncio.sleep(0.2)
-                assert dep["client"].addOut(2, 2) == 4  # and it answers again once it runs
+                assert client.addOut(2, 2) == 4  # and it answers again once it runs
 
         asyncio.run(main())
         assert peer.stop() == 0, peer.output

@@ -310,7 +310,7 @@ def test_ltlmop_demo_aut_verifies_under_both_semantics() -> None:
     aut = read_automaton(DATA / "demo.aut", region_encoding=ENC)
     assert aut.env_vars == ("person",)  # from demo.spec's Sensors, as LTLMoP reads it
     for semantics in ("standard", "robotics"):
-        report = verify(demo_game(), aut, semantics=semantics)  # type: ignore[arg-type]
+        report = verify(demo_game(), aut, semantics=semantics)
         assert report.ok, str(report)
         assert report.reachable == 12
 

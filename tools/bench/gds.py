@@ -33,10 +33,10 @@ from rich.console import Console  # noqa: E402
 from rich.text import Text  # noqa: E402
 
 from fprimepy import EventRecord, VirtualClock  # noqa: E402
-from fprimepy.console import event_text  # noqa: E402
 from fprimepy.gds.dictionary import Dictionary  # noqa: E402
 from fprimepy.gds.ground import RemoteGround  # noqa: E402
 from fprimepy.gds.link import GroundLink  # noqa: E402
+from fprimepy.gds.records import event_text  # noqa: E402
 from fprimepy.topology import Deployment, load_topology  # noqa: E402
 
 TOPOLOGY = ROOT / "topologies" / "ref.yaml"

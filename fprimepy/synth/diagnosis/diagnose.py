@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from fprimepy.errors import InputError
 from fprimepy.logic import Automaton, GR1Game
+from fprimepy.logic.game_checks import check_game
 from fprimepy.synth.diagnosis.analysis import find_cause
 from fprimepy.synth.diagnosis.core import minimal_core
 from fprimepy.synth.diagnosis.counterstrategy import compute_counterstrategy
 from fprimepy.synth.diagnosis.report import Diagnosis, kind_of, ltlmop_message, part_of
 from fprimepy.synth.diagnosis.selection import Selection
 from fprimepy.synth.fixpoint import Semantics
-from fprimepy.synth.game_checks import check_game
 from fprimepy.synth.solver import SEMANTICS
 from fprimepy.synth.symbolic import build_symbolic
 

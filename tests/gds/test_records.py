@@ -4,7 +4,7 @@ seconds since the start."""
 from __future__ import annotations
 
 from fprimepy import EventRecord, Severity, Time
-from fprimepy.console import event_text, time_text
+from fprimepy.gds.records import event_text, time_text
 
 
 def test_a_unix_time_tag_is_shown_as_utc() -> None:

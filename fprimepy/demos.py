@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from fprimepy.codegen import generate, generate_team, is_team_file
 from fprimepy.core.fw import EventRecord
 from fprimepy.errors import InputError, Location
 from fprimepy.sim.runner import SimulationResult, prepare, simulate
@@ -24,7 +25,7 @@ from fprimepy.sim.scenario import load_scenario
 __all__ = ("DEMOS", "SPECS", "Demo", "find_demo", "run_demo")
 
 #: the repository's mission folder
-SPECS = Path(__file__).resolve().parent.parent.parent / "specs"
+SPECS = Path(__file__).resolve().parent.parent / "specs"
 
 
 @dataclass(frozen=True)
@@ -130,8 +131,6 @@ def run_demo(
     Raises:
         InputError: an unknown demo, or any error of the pipeline (nothing runs then).
     """
-    from fprimepy.codegen import generate, generate_team, is_team_file
-
     demo = find_demo(name, scenario)
     plan = load_scenario(demo.scenario_path)
     if duration is not None:

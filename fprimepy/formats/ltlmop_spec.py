@@ -1,19 +1,24 @@
-"""Reader for LTLMoP ``.spec`` project files (``src/lib/project.py``, ``fileMethods.py``).
+"""LTLMoP's ``.spec`` project file (``src/lib/project.py``, ``fileMethods.py``), read and written.
 
 Sections open with ``====== NAME ======``; ``Key:`` lines (optionally followed by ``# comment``)
 open a header whose data lines follow. Blank lines and ``#`` lines are skipped, except inside
 ``Spec:``, which keeps every line with its number in the file (``reference/ltlmop.md`` §2.1).
+The writer puts the headers where LTLMoP does (``SETTINGS``: actions, compile options,
+configuration, customs, region file, sensors; ``SPECIFICATION``: region mapping, then ``Spec``), so
+reading what it wrote gives the same contents (the specification lines at their new numbers).
 """
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from fprimepy.errors import InputError, Location
+from fprimepy.files import write_atomic
 
-__all__ = ("LtlmopSpec", "read_spec_file")
+__all__ = ("LtlmopSpec", "parse_spec_text", "read_spec_file", "spec_to_text", "write_spec_file")
 
 _SECTION = re.compile(r"^=+\s*([^=]+?)\s*=+\s*$")
 _HEADER = re.compile(r"^(\w+):\s*(?:#.*)?$")
@@ -82,7 +87,7 @@ def _proposition(text: str, number: int, file: str) -> tuple[str, bool]:
     return parts[0], parts[1] == "1"
 
 
-def read_spec_file(path: str | Path) -> LtlmopSpec:
+def read_spec_file(path: str | os.PathLike[str]) -> LtlmopSpec:
     """Read an LTLMoP ``.spec`` file.
 
     Raises:
@@ -95,6 +100,16 @@ def read_spec_file(path: str | Path) -> LtlmopSpec:
         raise InputError(
             f"cannot read the specification: {exc.strerror}", Location(str(file))
         ) from None
+    return parse_spec_text(text, file)
+
+
+def parse_spec_text(text: str, path: str | os.PathLike[str]) -> LtlmopSpec:
+    """The contents of the ``.spec`` file ``path`` whose text is ``text``.
+
+    Raises:
+        InputError: if a line is malformed.
+    """
+    file = Path(path)
     name = str(file)
     headers: dict[str, list[tuple[int, str]]] = {}
     current: str | None = None
@@ -164,3 +179,55 @@ def read_spec_file(path: str | Path) -> LtlmopSpec:
         config_name=config,
         extra=extra,
     )
+
+
+_BANNER = (
+    "# This is a specification definition file for the LTLMoP toolkit.",
+    "# Format details are described at the beginning of each section below.",
+)
+_PROPOSITIONS = "(enabled = 1, disabled = 0)"
+
+
+def spec_to_text(spec: LtlmopSpec) -> str:
+    """The text of the ``.spec`` file of ``spec``, laid out as LTLMoP writes it."""
+    out = [*_BANNER, "", "", "======== SETTINGS ========", ""]
+
+    def block(key: str, comment: str, lines: list[str]) -> None:
+        out.append(f"{key}: # {comment}" if comment else f"{key}:")
+        out.extend(lines)
+        out.append("")
+
+    def flags(items: tuple[tuple[str, bool], ...]) -> list[str]:
+        return [f"{name}, {int(on)}" for name, on in items]
+
+    block(
+        "Actions",
+        f"List of action propositions and their state {_PROPOSITIONS}",
+        flags(spec.actions),
+    )
+    block("CompileOptions", "", [f"{k}: {v}" for k, v in spec.options.items()])
+    if spec.config_name is not None:
+        block("CurrentConfigName", "", [spec.config_name])
+    block("Customs", "List of custom propositions", list(spec.customs))
+    region_file = [spec.region_file] if spec.region_file else []
+    block("RegionFile", "Relative path of region description file", region_file)
+    block(
+        "Sensors",
+        f"List of sensor propositions and their state {_PROPOSITIONS}",
+        flags(spec.sensors),
+    )
+    for key, lines in spec.extra.items():
+        block(key, "", list(lines))
+    out += ["", "======== SPECIFICATION ========", ""]
+    mapping = [f"{name} = {', '.join(pieces)}" for name, pieces in spec.region_mapping.items()]
+    block(
+        "RegionMapping", "Mapping between region names and their decomposed counterparts", mapping
+    )
+    out.append("Spec: # Specification in structured English")
+    out.extend(text for _, text in spec.spec_lines)
+    return "\n".join(out) + "\n"
+
+
+def write_spec_file(spec: LtlmopSpec, path: str | os.PathLike[str]) -> Path:
+    """Write ``spec`` as an LTLMoP ``.spec`` file (atomically); returns the path."""
+    return write_atomic(path, spec_to_text(spec))

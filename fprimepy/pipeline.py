@@ -1,0 +1,137 @@
+"""The mission pipeline: specification → synthesis → diagnosis → verification, with typed results.
+
+The one door from the generator (:mod:`fprimepy.codegen`), the simulator (:mod:`fprimepy.sim`) and
+the demonstrations (:mod:`fprimepy.demos`) to the front end (:mod:`fprimepy.spec`), the solver
+(:mod:`fprimepy.synth`) and the independent checker (:mod:`fprimepy.verify`), so that none of them
+reaches into those packages (``tests/test_layers.py`` holds them to it)::
+
+    compiled = compile_mission("specs/rescap/rescap.yaml")
+    mission = synthesize_mission(compiled)  # raises UnrealizableSpec with the diagnosis
+    mission.strategy, mission.report        # the automaton, and verify's report on it
+
+A strategy file newer than the specification and its map can be reused instead of solving again
+(``reuse=path``), as ``fprimepy generate`` does.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from fprimepy.errors import InputError
+from fprimepy.formats import read_automaton
+from fprimepy.logic import Automaton
+from fprimepy.logic.game import GR1Game, RegionEncoding
+from fprimepy.logic.types import Semantics
+from fprimepy.maps import Decomposition
+from fprimepy.spec import CompiledSpec, Project, compile_path, load_project
+from fprimepy.synth import solve
+from fprimepy.synth.diagnosis import Diagnosis, diagnose
+from fprimepy.verify import VerificationReport, verify
+
+__all__ = (
+    "CompiledSpec",
+    "Diagnosis",
+    "MissionStrategy",
+    "Project",
+    "UnrealizableSpec",
+    "compile_mission",
+    "load_project",
+    "mission_decomposition",
+    "synthesize_mission",
+)
+
+
+class UnrealizableSpec(InputError):
+    """The specification has no strategy; ``diagnosis`` says why (a rich renderable)."""
+
+    def __init__(self, message: str, diagnosis: Diagnosis) -> None:
+        super().__init__(message)
+        self.diagnosis = diagnosis
+
+
+@dataclass(frozen=True)
+class MissionStrategy:
+    """A mission's strategy and where it came from.
+
+    ``reused`` when it was read from a file newer than the specification (then ``report`` is
+    ``None``: it was checked when it was written); otherwise ``report`` is the verifier's, or
+    ``None`` when verification was switched off.
+    """
+
+    compiled: CompiledSpec
+    strategy: Automaton
+    reused: bool = False
+    report: VerificationReport | None = None
+
+
+def compile_mission(path: str | os.PathLike[str]) -> CompiledSpec:
+    """The specification in ``path`` (LTLMoP ``.spec``, YAML project or GR(1) YAML), compiled.
+
+    Raises:
+        InputError: the file, its sentences or its map are bad (file:line:col).
+    """
+    return compile_path(path)
+
+
+def mission_decomposition(path: str | os.PathLike[str]) -> Decomposition | None:
+    """The decomposed map of the mission in ``path`` as its strategy's regions see it (``None``
+    for a mission without a map).
+
+    Raises:
+        InputError: a bad specification or map.
+    """
+    decomposition: Decomposition | None = compile_path(path).decomposition
+    return decomposition
+
+
+def _newest(compiled: CompiledSpec, spec: Path) -> float:
+    project = compiled.project
+    sources = [Path(p) for p in (spec, project.spec_path, project.map_path) if p is not None]
+    return max((p.stat().st_mtime for p in sources if p.exists()), default=0.0)
+
+
+def _with_encoding(aut: Automaton, encoding: RegionEncoding | None) -> Automaton:
+    if aut.region_encoding is not None or encoding is None:
+        return aut
+    return Automaton(aut.env_vars, aut.sys_vars, aut.states, aut.initial, encoding, aut.meta)
+
+
+def synthesize_mission(
+    compiled: CompiledSpec,
+    *,
+    spec: str | os.PathLike[str] | None = None,
+    semantics: Semantics | None = None,
+    verify_strategy: bool = True,
+    reuse: Path | None = None,
+) -> MissionStrategy:
+    """Solve the mission's game, diagnose it when it has no strategy, verify the strategy.
+
+    ``spec`` is the file the messages name (default: the project's own); ``semantics`` defaults
+    to the project's option. With ``reuse`` (a strategy file, ``.json`` or ``.aut``) newer than the
+    specification and its map, that file is read instead of solving.
+
+    Raises:
+        UnrealizableSpec: the game has no strategy (with the diagnosis naming the sentences).
+        InputError: the synthesized strategy failed verification (a solver bug, never expected).
+    """
+    where = Path(spec if spec is not None else (compiled.project.spec_path or "<spec>"))
+    semantics = semantics or compiled.project.options.semantics
+    game: GR1Game = compiled.game
+    if reuse is not None and reuse.exists() and reuse.stat().st_mtime > _newest(compiled, where):
+        aut = read_automaton(reuse, env_vars=game.env_vars, sys_vars=game.sys_vars)
+        return MissionStrategy(compiled, _with_encoding(aut, game.region_encoding), reused=True)
+    solution = solve(game, semantics=semantics)
+    if not solution.realizable:
+        raise UnrealizableSpec(
+            f"{where}: the specification has no strategy; nothing was generated",
+            diagnose(game, semantics=semantics),
+        )
+    aut = solution.strategy()
+    report = None
+    if verify_strategy:
+        report = verify(game, aut, semantics=semantics)
+        if not report.ok:
+            raise InputError(f"{where}: the synthesized strategy failed verification: {report}")
+    return MissionStrategy(compiled, aut, report=report)
