@@ -1,4 +1,5 @@
-"""``fprimepy log show DIR``: review a run's events (and commands, telemetry) with console filters."""
+"""``fprimepy log show DIR``: review a run's events (and commands, telemetry) with console filters;
+``fprimepy log plot DIR CHANNEL... -o FILE.png``: channels over time, as a picture."""
 
 from __future__ import annotations
 
@@ -11,7 +12,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "log",
         help="review run logs",
-        description="Review the logs that 'fprimepy run --log-dir DIR' writes (events.jsonl, telemetry.jsonl).",
+        description="Review the logs that 'fprimepy run --log-dir DIR' writes (events.jsonl, "
+        "telemetry.jsonl): print their events (show), or draw channels over time (plot).",
     )
     verbs = p.add_subparsers(dest="log_verb", required=True, metavar="VERB")
     show = verbs.add_parser(
@@ -32,6 +34,21 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "--telemetry", action="store_true", help="also list the last value of each channel"
     )
     show.set_defaults(func=_show)
+    plot = verbs.add_parser(
+        "plot",
+        help="draw channels over time into a picture",
+        description="Draw telemetry channels of a run log over time (seconds since the log's "
+        "first sample), one subplot a channel, into a PNG (or SVG, PDF ... by the suffix of -o).",
+    )
+    plot.add_argument("folder", metavar="DIR", help="a log folder (telemetry.jsonl ...)")
+    plot.add_argument(
+        "channels", nargs="+", metavar="CHANNEL", help="a channel, instance.NAME (one or more)"
+    )
+    plot.add_argument(
+        "-o", "--output", required=True, metavar="FILE", help="the picture to write (FILE.png)"
+    )
+    plot.add_argument("--title", default=None, help="the picture's title (default: DIR: CHANNELS)")
+    plot.set_defaults(func=_plot)
 
 
 def _when(value: object) -> str:
@@ -92,4 +109,18 @@ def _show(args: argparse.Namespace) -> int:
             table.add_row(name, str(latest[name].get("value")), _when(latest[name].get("time", 0)))
         console.print(table)
     console.print(f"[dim]{len(events)} event(s) shown (filter: {keep.describe()})[/dim]")
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from fprimepy.errors import InputError, Location
+    from fprimepy.gds.logplot import plot_channels
+
+    folder = Path(args.folder)
+    if not folder.is_dir():
+        raise InputError("not a log folder", Location(str(folder)))
+    written = plot_channels(folder, list(args.channels), args.output, title=args.title)
+    print(f"wrote {written}")
     return 0

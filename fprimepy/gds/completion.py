@@ -1,5 +1,7 @@
-"""Tab completion for the console's command line: console verbs, command names, and the values of
-enum and bool arguments (with the argument's name and type shown beside each candidate)."""
+"""Tab completion for the console's command line: console verbs, command names, the values of
+enum and bool arguments (with the argument's name and type shown beside each candidate), and the
+words the verbs take (``help`` a verb or command, ``channels`` an instance or channel, ``history``
+a channel ...)."""
 
 from __future__ import annotations
 
@@ -9,17 +11,14 @@ from prompt_toolkit.completion import CompleteEvent, Completer, Completion
 from prompt_toolkit.document import Document
 
 from fprimepy.core.fw import Severity
+from fprimepy.gds.browser import KINDS
 from fprimepy.gds.dictionary import Dictionary
+from fprimepy.gds.verbs import VERBS as _VERBS
 
 __all__ = ("VERBS", "CommandCompleter")
 
-VERBS: dict[str, str] = {
-    "help": "help [COMMAND]: list commands, or show one command's arguments",
-    "filter": "filter component NAME.. | severity LEVEL | text WORD | clear",
-    "seq": "seq run FILE: run a command sequence",
-    "clear": "clear the event pane",
-    "quit": "leave the console (also Ctrl-C, Ctrl-D)",
-}
+#: each console verb with what the completion menu shows beside it
+VERBS: dict[str, str] = {v.name: v.summary for v in _VERBS.values()}
 _FILTER_KINDS = ("component", "severity", "text", "clear")
 
 
@@ -31,6 +30,7 @@ class CommandCompleter(Completer):
         self.instances = sorted(
             {c.rsplit(".", 1)[0] for c in dictionary.commands}
             | {e.rsplit(".", 1)[0] for e in dictionary.events}
+            | {c.rsplit(".", 1)[0] for c in dictionary.channels}
         )
 
     def candidates(self, text: str) -> list[tuple[str, str]]:
@@ -46,9 +46,22 @@ class CommandCompleter(Completer):
         head = words[0]
         index = len(words) - 2
         if head == "help" and index == 0:
-            return [
+            verbs = [(v, d) for v, d in VERBS.items() if v.startswith(current)]
+            return verbs + [
                 (c.name, c.signature)
                 for c in sorted(self.dictionary.commands.values(), key=lambda c: c.name)
+                if c.name.startswith(current)
+            ]
+        if head in KINDS and index == 0:
+            names: dict[str, object] = getattr(self.dictionary, head)
+            owners = sorted({n.rsplit(".", 1)[0] for n in names})
+            return [(i, "instance") for i in owners if i.startswith(current)] + [
+                (n, head[:-1]) for n in sorted(names) if n.startswith(current) and "." in current
+            ]
+        if head == "history" and index == 0:
+            return [
+                (c.name, "channel")
+                for c in sorted(self.dictionary.channels.values(), key=lambda c: c.name)
                 if c.name.startswith(current)
             ]
         if head == "filter":

@@ -10,7 +10,6 @@ from fprimepy.formats.json_game import game_to_json
 from fprimepy.formats.jtlv import game_to_ltl, game_to_smv, write_jtlv
 from fprimepy.formats.slugsin import game_to_slugsin, write_slugsin
 from fprimepy.spec.compile import compile_path, compile_project, lower_project
-from fprimepy.spec.compiled import CompiledSpec, SentenceInfo
 from fprimepy.spec.loading import load_project
 from fprimepy.spec.parser import parse_sentence, parse_structured
 from fprimepy.spec.project import (
@@ -21,6 +20,7 @@ from fprimepy.spec.project import (
     project_to_yaml,
 )
 from fprimepy.spec.regions import Regions, make_encoding
+from fprimepy.spec.results import CompiledSpec, SentenceInfo
 
 __all__ = (
     "Action",

@@ -13,9 +13,9 @@ from fprimepy.errors import InputError, Location
 from fprimepy.formats.infix import TemporalKind, parse_ltl
 from fprimepy.logic.formula import Formula, Var
 from fprimepy.logic.game import Part
-from fprimepy.spec.compiled import SentenceInfo
 from fprimepy.spec.lowering import Vocabulary
 from fprimepy.spec.project import Project
+from fprimepy.spec.results import SentenceInfo
 
 __all__ = ("lower_gr1", "lower_raw_ltl", "resolver")
 

@@ -1,7 +1,7 @@
 """The F Prime framework and tools the C++ tests build with, and the builds they share.
 
-The framework is ``$FPRIME_ROOT`` or ``../shared/fprime`` next to the checkout; its tools are in
-``$FPRIME_VENV`` or ``.venv-fprime`` (``make .venv-fprime``). Without them the build tests are
+The framework is ``$FPRIME_ROOT`` or ``fprime`` in the shared folder (``../shared`` beside the
+checkout, or ``$FPRIMEPY_SHARED``); its tools are in ``$FPRIME_VENV`` or ``.venv-fprime`` (``make .venv-fprime``). Without them the build tests are
 skipped, saying why, except in CI (``CI=true``) where they fail. One project (the ResCap
 mission plus the reference topology's demo components) is generated and built once per session,
 in build/fprime-cpp: an F Prime build takes minutes, a rebuild of unchanged files seconds.
@@ -22,6 +22,7 @@ import yaml
 from fprimepy.codegen import generate
 from fprimepy.fpp.project import fprime_project, write_project
 from fprimepy.topology import load_topology
+from tests.shared import shared_folder
 
 ROOT = Path(__file__).resolve().parents[2]
 REF = ROOT / "topologies" / "ref.yaml"
@@ -56,7 +57,8 @@ def _missing(reason: str) -> None:
 
 def find_framework() -> Path | None:
     env = os.environ.get("FPRIME_ROOT")
-    candidates = [Path(env)] if env else [ROOT.parent / "shared" / "fprime"]
+    shared = shared_folder()
+    candidates = [Path(env)] if env else [shared / "fprime"] if shared is not None else []
     for c in candidates:
         if (c / "cmake" / "FPrime.cmake").is_file():
             return c.resolve()

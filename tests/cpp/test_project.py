@@ -34,8 +34,11 @@ def _text(folder: Path, path: str) -> str:
 def test_services_become_fprime_components_at_the_topologys_names_and_ids(
     framework: Path, tmp_path: Path
 ) -> None:
-    write_project(fprime_project(load_topology(REF), framework, tmp_path), tmp_path)
-    instances = _text(tmp_path, "RefDeployment/Top/instances.fpp")
+    project = fprime_project(load_topology(REF), framework, tmp_path)
+    write_project(project, tmp_path)
+    # the framework's own Ref deployment makes ours RefDeployment
+    deployment = "RefDeployment" if (framework / "Ref").is_dir() else "Ref"
+    instances = _text(tmp_path, f"{deployment}/Top/instances.fpp")
     for name, kind, base in [
         ("cmdDisp", "Svc.CommandDispatcher", "0x0100"),
         ("eventLogger", "Svc.ActiveLogger", "0x0200"),
@@ -55,7 +58,7 @@ def test_services_become_fprime_components_at_the_topologys_names_and_ids(
         assert match, (name, kind)
         if base is not None:
             assert match.group(1) == base
-    topology = _text(tmp_path, "RefDeployment/Top/topology.fpp")
+    topology = _text(tmp_path, f"{deployment}/Top/topology.fpp")
     assert "command connections instance cmdDisp" in topology
     assert "rateDriver.CycleOut[1] -> rateGroup2.CycleIn[0]" in topology
     assert "uplink.comOut -> cmdDisp.seqCmdBuff[0]" in topology
