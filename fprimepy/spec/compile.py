@@ -17,7 +17,6 @@ from fprimepy.errors import InputError, Location
 from fprimepy.logic.formula import And, Formula, Iff, Implies, Next, Not, Or, variables
 from fprimepy.logic.game import PARTS, Conjunct, GR1Game, Origin, Part
 from fprimepy.spec import ast
-from fprimepy.spec.compiled import CompiledSpec, SentenceInfo
 from fprimepy.spec.formulas import push_next
 from fprimepy.spec.groups import expand_sentences, walk
 from fprimepy.spec.loading import load_project
@@ -27,6 +26,7 @@ from fprimepy.spec.map_regions import decompose_project, locatives
 from fprimepy.spec.parser import keywords, parse_sentence, sentence_lines
 from fprimepy.spec.project import Project
 from fprimepy.spec.regions import Regions
+from fprimepy.spec.results import CompiledSpec, SentenceInfo
 
 __all__ = ("CompiledSpec", "SentenceInfo", "compile_path", "compile_project", "lower_project")
 
