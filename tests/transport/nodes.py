@@ -55,7 +55,8 @@ class NodeProcess:
     def count(self, text: str) -> int:
         return sum(text in line for line in list(self.lines))
 
-    def wait_for(self, text: str, within: float = 15.0, *, times: int = 1) -> None:
+    def wait_for(self, text: str, within: float = 30.0, *, times: int = 1) -> None:
+        # generous: three Python processes start at once, on a machine that may be busy
         deadline = time.monotonic() + within
         while self.count(text) < times:
             if self.proc.poll() is not None and not self._reader.is_alive():

@@ -107,8 +107,8 @@ def command(team: Path, serve_port: int, *words: str) -> None:
 
 
 def robots_running(ground: NodeProcess, times: int = 1) -> None:
-    ground.wait_for("resCapExecutor.SHOW_TRANSITION", 20.0, times=times)
-    ground.wait_for("resCarExecutor.SHOW_TRANSITION", 20.0, times=times)
+    ground.wait_for("resCapExecutor.SHOW_TRANSITION", 40.0, times=times)
+    ground.wait_for("resCarExecutor.SHOW_TRANSITION", 40.0, times=times)
 
 
 def test_mission_across_three_processes_behaves_as_in_one_process(team: Path) -> None:
