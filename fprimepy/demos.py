@@ -19,7 +19,7 @@ from pathlib import Path
 from fprimepy.codegen import generate, generate_team, is_team_file
 from fprimepy.core.fw import EventRecord
 from fprimepy.errors import InputError, Location
-from fprimepy.sim.runner import SimulationResult, prepare, simulate
+from fprimepy.sim.runner import SimulationResult, generated_environment, prepare, simulate
 from fprimepy.sim.scenario import load_scenario
 
 __all__ = ("DEMOS", "SPECS", "Demo", "find_demo", "run_demo")
@@ -32,7 +32,8 @@ SPECS = Path(__file__).resolve().parent.parent / "specs"
 class Demo:
     name: str
     spec: str  # a project file, or a team file of several robots (relative to specs/)
-    scenario: str  # the scenario file (relative to specs/)
+    #: the scenario file (relative to specs/); ``None``: an environment generated from the mission
+    scenario: str | None
     title: str  # the robot's name in the log ("" for the project's)
     about: str
 
@@ -41,8 +42,8 @@ class Demo:
         return SPECS / self.spec  # an absolute path stays as it is
 
     @property
-    def scenario_path(self) -> Path:
-        return SPECS / self.scenario
+    def scenario_path(self) -> Path | None:
+        return SPECS / self.scenario if self.scenario is not None else None
 
 
 DEMOS: dict[str, Demo] = {
@@ -83,12 +84,15 @@ DEMOS: dict[str, Demo] = {
 def find_demo(name: str, scenario: Path | None = None) -> Demo:
     """A demo by name, or one made of a mission (or team) file and its scenario.
 
-    A path to a project or team file is a demo too; its scenario is ``scenario`` or the
-    ``scenario.yaml`` beside it.
+    A path to a project or team file is a demo too; its scenario is ``scenario``, else the
+    ``scenario.yaml`` beside it, else none (``Demo.scenario`` is ``None``: :func:`run_demo`
+    generates an environment from the mission).
 
     Raises:
-        InputError: an unknown name (with the closest one), or a file without a scenario.
+        InputError: an unknown name (with the closest one), or a scenario file that is not there.
     """
+    if scenario is not None and not scenario.is_file():
+        raise InputError("no such scenario file", Location(str(scenario)))
     demo = DEMOS.get(name)
     if demo is not None:
         if scenario is not None:
@@ -97,9 +101,8 @@ def find_demo(name: str, scenario: Path | None = None) -> Demo:
     path = Path(name)
     if path.suffix in (".yaml", ".yml", ".spec") and path.is_file():
         chosen = scenario or path.parent / "scenario.yaml"
-        if not chosen.is_file():
-            raise InputError(f"{path}: no scenario (give --scenario FILE)", Location(str(chosen)))
-        return Demo(path.stem, str(path.resolve()), str(chosen.resolve()), "", str(path))
+        found = str(chosen.resolve()) if chosen.is_file() else None
+        return Demo(path.stem, str(path.resolve()), found, "", str(path))
     import difflib
 
     close = difflib.get_close_matches(name, list(DEMOS), n=1)
@@ -122,20 +125,24 @@ def run_demo(
     strategy: bool = True,
     frame_step: float = 1.0,
     real_time: bool = False,
+    seed: int = 0,
 ) -> SimulationResult:
     """Synthesize, generate (into ``out/deployment``) and simulate demo ``name``; files go to ``out``.
 
     ``name`` is a demo of :data:`DEMOS` or a mission or team file (see :func:`find_demo`);
-    ``scenario`` replaces the demo's scenario file and ``duration`` its length.
+    ``scenario`` replaces the demo's scenario file and ``duration`` its length. A mission without
+    a scenario runs in an environment generated from it (:mod:`fprimepy.sim.environment`: its
+    sensors changed now and then from ``seed``, only as the strategy accepts), written to
+    ``out/generated-scenario.yaml`` to replay.
 
     Raises:
         InputError: an unknown demo, or any error of the pipeline (nothing runs then).
     """
     demo = find_demo(name, scenario)
-    plan = load_scenario(demo.scenario_path)
-    if duration is not None:
-        if duration <= 0:
-            raise InputError(f"--duration must be positive, not {duration}")
+    if duration is not None and duration <= 0:
+        raise InputError(f"--duration must be positive, not {duration}")
+    plan = load_scenario(demo.scenario_path) if demo.scenario_path is not None else None
+    if plan is not None and duration is not None:
         plan = replace(plan, duration=duration)
     log(f"{demo.name}: {demo.about}")
     folder = out / "deployment"
@@ -144,7 +151,14 @@ def run_demo(
     else:
         generate(demo.spec_path, folder, title=demo.title or None, autostart=1.0, log=log)
     log(f"deployment generated in {folder}")
-    sim = prepare(folder, plan, out)
+    environment = None
+    if plan is None:
+        plan, environment = generated_environment(folder, seed=seed, duration=duration)
+        log(
+            f"no scenario: a generated environment is used (seed {seed}, {plan.duration:g} s; "
+            "each sensor changed now and then, only as the strategy accepts)"
+        )
+    sim = prepare(folder, plan, out, environment=environment)
     return simulate(
         sim,
         on_event=on_event,

@@ -21,11 +21,13 @@ from pathlib import Path
 
 from fprimepy.errors import InputError
 from fprimepy.formats import read_automaton
-from fprimepy.logic import Automaton
+from fprimepy.logic import Automaton, PlaceNames, region_label
+from fprimepy.logic.formula import Formula, variables
 from fprimepy.logic.game import GR1Game, RegionEncoding
 from fprimepy.logic.types import Semantics
 from fprimepy.maps import Decomposition
-from fprimepy.spec import CompiledSpec, Project, compile_path, load_project
+from fprimepy.spec import CompiledSpec, Project, Regions, compile_path, load_project
+from fprimepy.spec.readable import readable
 from fprimepy.synth import solve
 from fprimepy.synth.diagnosis import Diagnosis, diagnose
 from fprimepy.verify import VerificationReport, verify
@@ -33,12 +35,15 @@ from fprimepy.verify import VerificationReport, verify
 __all__ = (
     "CompiledSpec",
     "Diagnosis",
+    "MissionMap",
     "MissionStrategy",
     "Project",
     "UnrealizableSpec",
     "compile_mission",
+    "goal_sentences",
     "load_project",
     "mission_decomposition",
+    "mission_map",
     "synthesize_mission",
 )
 
@@ -84,6 +89,72 @@ def mission_decomposition(path: str | os.PathLike[str]) -> Decomposition | None:
     """
     decomposition: Decomposition | None = compile_path(path).decomposition
     return decomposition
+
+
+@dataclass(frozen=True)
+class MissionMap:
+    """What the simulator's pictures need of a mission besides its strategy: the decomposed map
+    (``None`` without a map) and the text of each system goal, by the strategy's rank."""
+
+    decomposition: Decomposition | None
+    goals: tuple[str, ...]
+
+
+def _places_in(formula: Formula, regions: Regions | None) -> list[str]:
+    """The regions a goal formula names (piece codes read back as regions), as people write them."""
+    if regions is None:
+        return []
+    names = PlaceNames(regions.mapping)
+    found = []
+    for name, _ in sorted(variables(readable(formula, regions))):
+        if name in regions.mapping:
+            found.append(region_label(name))
+        elif name in regions.pieces:
+            found.append(names.name(name))
+    return found
+
+
+def goal_sentences(compiled: CompiledSpec) -> tuple[str, ...]:
+    """The sentence of each system goal, in the order of the strategy's ranks.
+
+    ``line 49: Visit porch``; a sentence that became several goals (``visit all rooms``) names
+    the region each of them visits (``... visit all rooms (living)``), or else its place among
+    them (``[2/5]``); a mission without goals has the one goal every state meets.
+    """
+    goals = compiled.game.sys_liveness
+    if not goals:
+        return ("no goal sentence (every state meets the goal)",)
+    origins = [c.origin for c in goals]
+    labels = []
+    for index, conjunct in enumerate(goals):
+        o = conjunct.origin
+        if o.kind == "sentence":
+            text = f"line {o.line}: {o.text}" if o.line is not None else o.text
+        else:
+            text = str(o)
+        same = [k for k, other in enumerate(origins) if other == o]
+        if len(same) > 1:
+            places = {k: set(_places_in(goals[k].formula, compiled.regions)) for k in same}
+            common = set.intersection(*places.values())
+            own = sorted(places[index] - common)
+            distinct = len({frozenset(p - common) for p in places.values()}) == len(same)
+            if own and distinct:
+                text += f" ({', '.join(own)})"
+            else:
+                text += f" [{same.index(index) + 1}/{len(same)}]"
+        labels.append(text)
+    return tuple(labels)
+
+
+def mission_map(path: str | os.PathLike[str]) -> MissionMap:
+    """The decomposed map and the goal sentences of the mission in ``path`` (compiled once).
+
+    Raises:
+        InputError: a bad specification or map.
+    """
+    compiled = compile_path(path)
+    decomposition: Decomposition | None = compiled.decomposition
+    return MissionMap(decomposition, goal_sentences(compiled))
 
 
 def _newest(compiled: CompiledSpec, spec: Path) -> float:

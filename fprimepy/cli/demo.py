@@ -15,17 +15,33 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "demo",
         help="run a thesis mission end to end: synthesis, generation, simulation, pictures",
         description="Demos: rescap (example 4-1, §5.2), rescap-rescar (example 5-1, §5.3), "
-        "alarm (example 4-2), landmine (example 4-3).",
+        "alarm (example 4-2), landmine (example 4-3). Any mission file runs too (a project "
+        ".yaml, an LTLMoP .spec, a team file): with --scenario FILE, else the scenario.yaml "
+        "beside it, else in an environment generated from the mission (each sensor changed now "
+        "and then from --seed, only as the strategy accepts; written to "
+        "OUT/generated-scenario.yaml to replay).",
     )
     p.add_argument(
         "name",
         metavar="NAME",
-        help=f"one of: {', '.join(_NAMES)}; or a mission or team file (with its scenario.yaml)",
+        help=f"one of: {', '.join(_NAMES)}; or a mission or team file (with its scenario.yaml; "
+        "without one, an environment is generated from the mission)",
     )
     p.add_argument("--out", default=None, metavar="DIR", help="output folder (default: demo-NAME)")
     p.add_argument("--scenario", default=None, metavar="FILE", help="another scenario file")
     p.add_argument(
-        "--duration", type=float, default=None, metavar="SECONDS", help="simulate this long"
+        "--duration",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="simulate this long (default: the scenario's; 60 for a generated environment)",
+    )
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        metavar="N",
+        help="the seed of a generated environment, for a mission without a scenario (default 0)",
     )
     p.add_argument("--no-gif", action="store_true", help="do not draw the animated GIF")
     p.add_argument(
@@ -64,6 +80,7 @@ def _demo(args: argparse.Namespace) -> int:
         log=lambda m: console.print(f"[dim]{m}[/dim]"),
         gif=not args.no_gif,
         real_time=args.real_time,
+        seed=args.seed,
     )
     label = args.name if args.name in _NAMES else Path(args.name).stem
     speedup = result.simulated / result.wall if result.wall > 0 else float("inf")

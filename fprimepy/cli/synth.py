@@ -115,25 +115,30 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.set_defaults(func=run)
 
 
-def _load_game(args: argparse.Namespace, spec: str | None) -> GR1Game:
+def _load_game(
+    args: argparse.Namespace, spec: str | None
+) -> tuple[GR1Game, dict[str, tuple[str, ...]]]:
+    """The game, and the map's region -> pieces (empty without a map, or for a bare game)."""
     from fprimepy.synth import read_game_json, read_slugsin
 
     if args.slugsin:
-        return read_slugsin(args.slugsin)
+        return read_slugsin(args.slugsin), {}
     if args.json:
-        return read_game_json(args.json)
+        return read_game_json(args.json), {}
     if spec is None:
         raise InputError("synth: give a SPEC file, --slugsin FILE or --json FILE")
     path = Path(spec)
     if not path.is_file():
         raise InputError("no such specification file", Location(spec))
     if path.suffix.lower() == ".slugsin":
-        return read_slugsin(path)
+        return read_slugsin(path), {}
     if path.suffix.lower() == ".json":
-        return read_game_json(path)
+        return read_game_json(path), {}
     from fprimepy.spec import compile_path
 
-    return compile_path(spec).game
+    compiled = compile_path(spec)
+    regions = compiled.regions
+    return compiled.game, dict(regions.mapping) if regions is not None else {}
 
 
 def _format_of(args: argparse.Namespace) -> Literal["aut", "json", "dot"]:
@@ -163,12 +168,14 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"synth: one SPEC file expected, got {len(positional)}")
     if positional and (args.slugsin or args.json):
         raise InputError("synth: give either SPEC or --slugsin/--json, not both")
-    game = _load_game(args, positional[0] if positional else None)
+    game, region_names = _load_game(args, positional[0] if positional else None)
     args.semantics = semantics_for(args.semantics, positional[0] if positional else None)
     if explain:
         from fprimepy.synth.diagnosis import explain as explain_game
 
-        return explain_game(game, semantics=args.semantics, backend=args.backend)
+        return explain_game(
+            game, semantics=args.semantics, backend=args.backend, region_names=region_names
+        )
     solution = solve(
         game,
         semantics=args.semantics,

@@ -33,7 +33,7 @@ from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
 from fprimepy.formats import to_aut_text, to_json
 from fprimepy.formats.manifest import MANIFEST, Manifest, MissionEntry
-from fprimepy.logic import Automaton
+from fprimepy.logic import Automaton, region_label
 from fprimepy.logic.serial import formula_to_data
 from fprimepy.maps.export import decomposition_to_dict
 from fprimepy.pipeline import CompiledSpec, UnrealizableSpec, compile_mission, synthesize_mission
@@ -102,10 +102,8 @@ def _mission_files(
     region_names: dict[str, list[str]] = {}
     if compiled.regions is not None:
         for region, pieces in compiled.regions.mapping.items():
-            if "$" in region:
-                continue
-            for piece in pieces:
-                region_names.setdefault(piece, []).append(region)
+            for piece in pieces:  # locative regions as the sentences say them
+                region_names.setdefault(piece, []).append(region_label(region))
     assumptions = [
         {
             "text": f"line {c.origin.line}: {c.origin.text}" if c.origin.line else c.origin.text,

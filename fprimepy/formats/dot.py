@@ -8,6 +8,8 @@ states are drawn bold, with an arrow from an invisible start point.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+
 from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 
 __all__ = ("to_dot",)
@@ -17,12 +19,12 @@ def _quote(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
 
 
-def _label(aut: Automaton, state: AutState) -> str:
+def _label(aut: Automaton, state: AutState, places: Callable[[str], str] | None) -> str:
     bits = set(aut.region_encoding.bits) if aut.region_encoding is not None else set()
     lines = [f"{state.id}"]
     region = aut.region(state.id)
     if region is not None:
-        lines.append(f"@{region}")
+        lines.append(f"@{places(region) if places is not None else region}")
     sensed = [v for v in aut.env_vars if state.inputs[v]]
     done = [v for v in aut.sys_vars if v not in bits and state.outputs[v]]
     if sensed:
@@ -36,12 +38,26 @@ def _label(aut: Automaton, state: AutState) -> str:
     return "\n".join(lines)
 
 
-def to_dot(aut: Automaton, *, name: str = "strategy") -> str:
-    """The automaton as a DOT ``digraph`` (states in id order)."""
+def to_dot(
+    aut: Automaton,
+    *,
+    name: str = "strategy",
+    places: Callable[[str], str] | None = None,
+    goals: Sequence[str] = (),
+) -> str:
+    """The automaton as a DOT ``digraph`` (states in id order).
+
+    ``places`` names a state's region for people (piece -> ``porch``); ``goals`` (the sentence
+    of each goal, by rank) become the graph's label, one line per goal.
+    """
     initial = set(aut.initial) if aut.meta.get("initial") != "by-valuation" else set()
     out = [f"digraph {_quote(name)} {{", "  node [shape=box, fontname=Helvetica];"]
+    if goals:
+        # each line left-justified (DOT's \l), the text escaped as in every other label
+        legend = "".join(_quote(f"goal {j}: {text}")[1:-1] + "\\l" for j, text in enumerate(goals))
+        out.append(f'  label="{legend}"; labelloc=b; labeljust=l;')
     for sid in sorted(aut.states):
-        attrs = [f"label={_quote(_label(aut, aut.states[sid]))}"]
+        attrs = [f"label={_quote(_label(aut, aut.states[sid], places))}"]
         if sid in initial:
             attrs.append("penwidth=2")
         out.append(f"  s{sid} [{', '.join(attrs)}];")

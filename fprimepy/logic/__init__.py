@@ -1,7 +1,8 @@
 """The logic shared by the specification front end and the synthesizer.
 
-Formulas (:mod:`fprimepy.logic.formula`), the GR(1) game (:mod:`fprimepy.logic.game`) and explicit
-strategy automata (:mod:`fprimepy.logic.automaton`). This package depends on nothing else in fprimepy.
+Formulas (:mod:`fprimepy.logic.formula`), the GR(1) game (:mod:`fprimepy.logic.game`), explicit
+strategy automata (:mod:`fprimepy.logic.automaton`) and the region names of a map's pieces
+(:mod:`fprimepy.logic.places`). This package depends on nothing else in fprimepy.
 """
 
 from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
@@ -21,6 +22,7 @@ from fprimepy.logic.formula import (
     disj,
 )
 from fprimepy.logic.game import Conjunct, GR1Game, Origin, RegionEncoding
+from fprimepy.logic.places import PlaceNames, region_label
 from fprimepy.logic.types import Valuation, VarName
 
 __all__ = (
@@ -40,10 +42,12 @@ __all__ = (
     "Not",
     "Or",
     "Origin",
+    "PlaceNames",
     "RegionEncoding",
     "Valuation",
     "Var",
     "VarName",
     "conj",
     "disj",
+    "region_label",
 )

@@ -8,10 +8,12 @@
     pieces = decompose(world)                      # p1..pN, mapping, adjacency
     pieces.mapping["left"]                         # ('p1', 'p2')
     pieces.path("p1", "p11")                       # shortest chain of adjacent pieces
+    keep_numbering(pieces, {"left": ("p4", "p5")}) # an LTLMoP RegionMapping's piece names
 """
 
 from fprimepy.maps.loading import MAP_SUFFIXES, load_map
 from fprimepy.maps.locatives import DEFAULT_NEAR_DISTANCE, between, near, within
+from fprimepy.maps.numbering import keep_numbering
 from fprimepy.maps.overlay import as_pieces, decompose
 from fprimepy.maps.render import render_map
 from fprimepy.maps.types import OTHERS, Decomposition, Piece, Region, RegionMap, Transition
@@ -28,6 +30,7 @@ __all__ = (
     "as_pieces",
     "between",
     "decompose",
+    "keep_numbering",
     "load_map",
     "near",
     "render_map",

@@ -8,8 +8,8 @@ units with the y axis flipped (``y = -y_pixel``), so distances such as LTLMoP's 
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import networkx as nx
@@ -189,6 +189,22 @@ class Decomposition:
     @property
     def piece_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.pieces)
+
+    def renamed(self, names: Mapping[str, str]) -> Decomposition:
+        """The same decomposition with pieces renamed (``names``: old -> new; the others stay).
+
+        The pieces keep their order (so their region encoding), their mapping and adjacency.
+
+        Raises:
+            ValueError: if two pieces would end up with the same name.
+        """
+        new = [names.get(p.name, p.name) for p in self.pieces]
+        if len(set(new)) != len(new):
+            raise ValueError(f"renaming gives two pieces the same name: {new}")
+        pieces = tuple(replace(p, name=n) for p, n in zip(self.pieces, new, strict=True))
+        mapping = {k: tuple(names.get(p, p) for p in v) for k, v in self.mapping.items()}
+        graph = nx.relabel_nodes(self.adjacency, dict(names), copy=True)
+        return Decomposition(pieces, mapping, graph, self.region_map, self.decomposed)
 
     def piece(self, name: str) -> Piece:
         """The piece called ``name``; an unknown name is an :class:`InputError`."""

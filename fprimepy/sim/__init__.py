@@ -12,17 +12,28 @@ adjacency graph of free pieces, never entering the regions they avoid. The simul
 (Start, Move, the actions, each robot's stepping) are in ``fprimepy.components.sim``. Pictures are drawn by
 :mod:`fprimepy.sim.render`; the thesis's missions as demonstrations are in :mod:`fprimepy.demos`.
 ``fprimepy run`` simulates the robots of a team generated with ``--nodes``, on each robot's node, and
-plays its scenario on the ground node (:mod:`fprimepy.sim.live`).
+plays its scenario on the ground node (:mod:`fprimepy.sim.live`). A mission without a scenario runs
+in an environment generated from it (:mod:`fprimepy.sim.environment`, :func:`generated_environment`).
 """
 
+from fprimepy.sim.environment import GeneratedEnvironment
 from fprimepy.sim.routes import allowed_area, locate, route_to
-from fprimepy.sim.runner import Robot, Simulation, SimulationResult, prepare, robots_of, simulate
+from fprimepy.sim.runner import (
+    Robot,
+    Simulation,
+    SimulationResult,
+    generated_environment,
+    prepare,
+    robots_of,
+    simulate,
+)
 from fprimepy.sim.scenario import RobotSetup, Scenario, Step, load_scenario, parse_scenario
 from fprimepy.sim.vehicles import GroundVehicle, Quadrotor, Sample, Vehicle
 from fprimepy.sim.world import EnvChange, Mark, Photo, World
 
 __all__ = (
     "EnvChange",
+    "GeneratedEnvironment",
     "GroundVehicle",
     "Mark",
     "Photo",
@@ -37,6 +48,7 @@ __all__ = (
     "Vehicle",
     "World",
     "allowed_area",
+    "generated_environment",
     "load_scenario",
     "locate",
     "parse_scenario",

@@ -5,7 +5,8 @@ Everything draws with matplotlib's Agg canvas (no display needed) and writes its
 * :func:`render_trajectories`: every robot's path on the decomposed map, with the run's events
   marked where they happened (sensor changes, actions, photos, signals between robots).
 * :func:`render_animation`: the run as an animated GIF (Agg frames, blitted; pillow writes the
-  GIF), one frame per ``frame_step`` seconds of simulated time.
+  GIF), one frame per ``frame_step`` seconds of simulated time, with a progress bar on a
+  terminal when it takes more than a second (:mod:`fprimepy.sim.progress`).
 * :func:`render_photo`: the scene around a robot, as its camera would see it (``take_photo``).
 * :func:`render_strategy`: the strategy automaton as a picture (states, transitions, goals),
   laid out with networkx.
@@ -17,6 +18,7 @@ import bisect
 import itertools
 import math
 import os
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -25,20 +27,25 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
 from fprimepy.files import atomic_path
-from fprimepy.logic import Automaton
+from fprimepy.logic import Automaton, PlaceNames
 from fprimepy.maps import Decomposition
 from fprimepy.maps.render import polygon_patch, rgb_of
+from fprimepy.sim.progress import RenderProgress
 from fprimepy.sim.vehicles import Sample, Vehicle
 from fprimepy.sim.world import World
 
 __all__ = (
+    "GOAL_LABEL_WIDTH",
     "MARK_STYLES",
     "draw_map",
+    "goal_label",
     "render_animation",
     "render_photo",
     "render_strategy",
     "render_trajectories",
     "sample_at",
+    "strategy_caption",
+    "strategy_counts",
 )
 
 #: how each kind of mark is drawn: (marker, colour, legend text)
@@ -362,6 +369,7 @@ def render_animation(
     end = world.end
     count = max(1, int(end / frame_step) + 1)
     photos = sorted(world.photos, key=lambda p: p.t)
+    places = PlaceNames(world.decomposition.mapping)
 
     def draw(frame: int) -> None:
         t = min(frame * frame_step, end)
@@ -374,7 +382,8 @@ def render_animation(
             dots[name].set_data([here.x], [here.y])
             height = f" z={here.z:.0f}m" if vehicle.kind == "quadrotor" else ""
             doing = f"\n{', '.join(here.actions)}" if here.actions else ""
-            texts[name].set_text(f"{name} {here.piece or ''}{height}{doing}")
+            where = places.name(here.piece) if here.piece else ""
+            texts[name].set_text(f"{name} {where}{height}{doing}")
             texts[name].set_position((here.x + 0.02 * scale, here.y + 0.02 * scale))
             ring = rings[name]
             ring.set_visible(
@@ -407,19 +416,21 @@ def render_animation(
     size = canvas.get_width_height()
     frames: list[Any] = []
     palette: Any = None
-    for frame in range(count):
-        canvas.restore_region(background)
-        draw(frame)
-        for artist in moving:
-            figure.draw_artist(artist)
-        rgb = Image.frombuffer(
-            "RGBA", size, bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1
-        ).convert("RGB")
-        if palette is None:  # one palette for every frame: the map's, the robots', the rings'
-            palette = _palette(
-                rgb, [*colours.values(), "red", "deeppink", "crimson", "black", "white"]
-            )
-        frames.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
+    with RenderProgress(count, f"drawing {Path(path).name}") as progress:
+        for frame in range(count):
+            canvas.restore_region(background)
+            draw(frame)
+            for artist in moving:
+                figure.draw_artist(artist)
+            rgb = Image.frombuffer(
+                "RGBA", size, bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1
+            ).convert("RGB")
+            if palette is None:  # one palette for every frame: the map's, the robots', the rings'
+                palette = _palette(
+                    rgb, [*colours.values(), "red", "deeppink", "crimson", "black", "white"]
+                )
+            frames.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
+            progress.advance()
     target = Path(path)
     with atomic_path(target) as temporary:
         frames[0].save(
@@ -481,10 +492,9 @@ def render_photo(
     ax.add_patch(Circle((v.x, v.y), radius * 0.9, fill=False, ec="black", lw=1, ls=":"))
     ax.plot([v.x - 6, v.x + 6], [v.y, v.y], color="black", lw=1)
     ax.plot([v.x, v.x], [v.y - 6, v.y + 6], color="black", lw=1)
-    piece = v.piece or "?"
-    regions = ",".join(sorted(world.decomposition.piece(piece).regions)) if v.piece else ""
+    where = PlaceNames(world.decomposition.mapping).name(v.piece) if v.piece else "?"
     figure.suptitle(
-        f"{vehicle} photo, t={t:.1f}s\nat {piece} ({regions}), altitude {v.z:.0f} m",
+        f"{vehicle} photo, t={t:.1f}s\nat {where}, altitude {v.z:.0f} m",
         fontsize=9,
         y=0.985,
     )
@@ -541,19 +551,58 @@ def _strategy_layout(
     return positions
 
 
+def strategy_counts(aut: Automaton) -> tuple[int, int, int]:
+    """``(states, transitions, self-loops)``, transitions counted as ``fprimepy verify`` counts
+    them: every successor entry of every state, a state's successor ``↺`` itself included."""
+    transitions = sum(len(s.successors) for s in aut.states.values())
+    loops = sum(1 for sid, s in aut.states.items() for t in s.successors if t == sid)
+    return len(aut.states), transitions, loops
+
+
+def strategy_caption(aut: Automaton, title: str) -> str:
+    """The strategy picture's title line: its states and transitions (see :func:`strategy_counts`)."""
+    states, transitions, loops = strategy_counts(aut)
+    return (
+        f"{title}: {states} states, {transitions} transitions, as fprimepy verify counts them "
+        f"(every successor of every state; {loops} of them ↺: the state may stay)"
+    )
+
+
+#: a goal's sentence is cut to this many characters in the picture's legend
+GOAL_LABEL_WIDTH = 72
+
+
+def goal_label(rank: int, goals: Sequence[str]) -> str:
+    """The legend's text for the states that pursue goal ``rank``: ``goal 0: line 49: Visit
+    porch`` (its sentence), or ``goal 0`` when it is not known. A longer text than
+    :data:`GOAL_LABEL_WIDTH` loses its middle, so that its start and its end (what is visited,
+    ``... visit all rooms (living)``) stay."""
+    if not 0 <= rank < len(goals):
+        return f"goal {rank}"
+    text = f"goal {rank}: {goals[rank]}"
+    if len(text) <= GOAL_LABEL_WIDTH:
+        return text
+    tail = GOAL_LABEL_WIDTH // 2
+    return text[: GOAL_LABEL_WIDTH - tail - 1].rstrip() + "…" + text[-tail:].lstrip()
+
+
 def render_strategy(
     aut: Automaton,
     path: str | os.PathLike[str],
     *,
     title: str = "strategy",
     region_points: dict[str, tuple[float, float]] | None = None,
+    places: Callable[[str], str] | None = None,
+    goals: Sequence[str] = (),
 ) -> Path:
     """The strategy automaton: states (id, region, true propositions), transitions, goals.
 
     With ``region_points`` (piece -> point of the map) each state sits on a ring around its
-    region's place, so the picture reads like the map; without, the states form a ring per goal.
-    States are coloured by the goal they pursue; initial states have a thick black border; a
-    state that may stay as it is shows a ``↺``.
+    region's place, so the picture reads like the map, labelled by ``places`` (piece -> the
+    region's name, :class:`~fprimepy.logic.PlaceNames`); without, the states form a ring per goal.
+    States are coloured by the goal they pursue, whose sentence (``goals``, by rank) the legend
+    gives; initial states have a thick black border; a state that may stay as it is shows a
+    ``↺``. The title counts the transitions as ``fprimepy verify`` does (:func:`strategy_caption`).
     """
     from matplotlib import colormaps
     from matplotlib.lines import Line2D
@@ -578,12 +627,10 @@ def render_strategy(
     colour = {r: cmap(i % 10) for i, r in enumerate(ranks)}
     initial = set(aut.initial)
     bits = set(aut.region_encoding.bits) if aut.region_encoding is not None else set()
-    edges = 0
     for sid, state in aut.states.items():
         for nxt in state.successors:
             if nxt == sid:
-                continue
-            edges += 1
+                continue  # drawn as the state's ↺
             ax.add_patch(
                 FancyArrowPatch(
                     positions[sid],
@@ -645,7 +692,7 @@ def render_strategy(
                 ax.text(
                     x,
                     y,
-                    region,
+                    places(region) if places is not None else region,
                     ha="center",
                     va="center",
                     fontsize=11,
@@ -656,7 +703,16 @@ def render_strategy(
                     parse_math=False,
                 )
     handles = [
-        Line2D([], [], marker="o", ls="none", ms=10, color=colour[r], alpha=0.6, label=f"goal {r}")
+        Line2D(
+            [],
+            [],
+            marker="o",
+            ls="none",
+            ms=10,
+            color=colour[r],
+            alpha=0.6,
+            label=goal_label(r, goals),
+        )
         for r in ranks
     ]
     handles.append(
@@ -673,7 +729,5 @@ def render_strategy(
         )
     )
     ax.legend(handles=handles, loc="upper left", fontsize=9, framealpha=0.8)
-    figure.suptitle(
-        f"{title}: {n} states, {edges} transitions between states (↺: may stay)", fontsize=13
-    )
+    figure.suptitle(strategy_caption(aut, title), fontsize=13)
     return _save(figure, Path(path))

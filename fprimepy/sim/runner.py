@@ -10,8 +10,10 @@ a distributed deployment (:mod:`fprimepy.sim.live`): :func:`use_simulator` swaps
 topology's data, :func:`build_world` and :func:`robot_overrides` give the components their world.
 
 :func:`simulate` runs it on the virtual clock (as fast as the machine allows, in event order),
-applies the scenario's timeline through ``envManager.SET_ENV``, pauses the robots at the end
-(``simManager.PAUSE``, the log's ``STOP_RECV``), and draws the pictures.
+applies the scenario's timeline through ``envManager.SET_ENV`` (or, for a mission without a
+scenario, the changes a :class:`~fprimepy.sim.environment.GeneratedEnvironment` makes, see
+:func:`generated_environment`), pauses the robots at the end (``simManager.PAUSE``, the log's
+``STOP_RECV``), and draws the pictures: the strategy's with its regions and goals named.
 """
 
 from __future__ import annotations
@@ -28,12 +30,14 @@ import yaml
 
 from fprimepy.core.fw import EventRecord
 from fprimepy.errors import InputError, Location
+from fprimepy.files import write_atomic
 from fprimepy.formats import read_automaton
 from fprimepy.formats.manifest import Manifest
-from fprimepy.logic import Automaton
+from fprimepy.logic import Automaton, PlaceNames
 from fprimepy.maps import Decomposition
-from fprimepy.pipeline import mission_decomposition
-from fprimepy.sim.scenario import RobotSetup, Scenario
+from fprimepy.pipeline import mission_map
+from fprimepy.sim.environment import GeneratedEnvironment, generated_scenario, scenario_yaml
+from fprimepy.sim.scenario import RobotSetup, Scenario, Step
 from fprimepy.sim.vehicles import GroundVehicle, Quadrotor, Vehicle
 from fprimepy.sim.world import EnvChange, World
 
@@ -45,6 +49,7 @@ __all__ = (
     "SimulationResult",
     "build_world",
     "check_scenario",
+    "generated_environment",
     "mission_robots",
     "prepare",
     "robot_overrides",
@@ -96,6 +101,13 @@ class Robot(RobotInfo):
     decomposition: Decomposition
     automaton: Automaton
     initial_piece: str
+    #: the sentence of each system goal, by the strategy's rank (for the strategy picture)
+    goals: tuple[str, ...] = ()
+
+    @property
+    def places(self) -> PlaceNames:
+        """The region names of the map's pieces (``porch``, ``left (p1)``)."""
+        return PlaceNames(self.decomposition.mapping)
 
 
 def _manifest(folder: Path) -> Manifest:
@@ -144,7 +156,8 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
         config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
         # the deployment's own copy of the specification, so that the map matches the strategy
         copy = config_dir / Path(entry.spec).name
-        decomposition = mission_decomposition(copy if copy.is_file() else Path(entry.spec))
+        mission = mission_map(copy if copy.is_file() else Path(entry.spec))
+        decomposition = mission.decomposition
         if decomposition is None:
             raise InputError(
                 f"mission {entry.title} has no map; the simulator needs one", Location(entry.spec)
@@ -166,6 +179,7 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
                 decomposition,
                 aut,
                 piece,
+                mission.goals,
             )
         )
     return robots
@@ -193,6 +207,8 @@ class Simulation:
     robots: list[Robot]
     overrides: dict[str, dict[str, Any]]
     scenario: Scenario
+    #: changes the sensors instead of the scenario's timeline (a mission without a scenario)
+    environment: GeneratedEnvironment | None = None
 
 
 def _vehicle(robot: Robot, setup: RobotSetup, scenario: Scenario) -> Vehicle:
@@ -313,8 +329,13 @@ def robot_overrides(robot: Robot, setup: RobotSetup, world: World) -> dict[str, 
     return overrides
 
 
-def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
+def prepare(
+    folder: Path, scenario: Scenario, out: Path, *, environment: GeneratedEnvironment | None = None
+) -> Simulation:
     """Build the world and write ``folder/simulation.yaml`` (see the module's text).
+
+    With ``environment`` (see :func:`generated_environment`) the sensors change as it decides,
+    not as the scenario's timeline says.
 
     Raises:
         InputError: a scenario that names unknown robots, sensors, actions or regions. (An unknown
@@ -344,7 +365,29 @@ def prepare(folder: Path, scenario: Scenario, out: Path) -> Simulation:
     text += yaml.safe_dump(raw, sort_keys=False, width=120)
     path = folder / "simulation.yaml"
     path.write_text(text, encoding="utf-8")
-    return Simulation(folder, path, world, robots, overrides, scenario)
+    return Simulation(folder, path, world, robots, overrides, scenario, environment)
+
+
+def generated_environment(
+    folder: Path, *, seed: int = 0, duration: float | None = None
+) -> tuple[Scenario, GeneratedEnvironment]:
+    """A scenario and an environment made from the deployment in ``folder`` itself, for a
+    mission without a scenario (:mod:`fprimepy.sim.environment`): one ground robot per mission
+    where its strategy starts, ``duration`` (default 60 s), one sensor changed now and then from
+    ``seed``, only as the strategies accept. Sensors another robot drives are left to it.
+
+    Raises:
+        InputError: if ``folder`` is not a generated deployment, or a mission has no map.
+    """
+    robots = robots_of(folder)
+    scenario = generated_scenario(robots, duration)
+    driven = {
+        str(link.get("sensor"))
+        for link in _manifest(folder).links
+        if isinstance(link, dict) and link.get("sensor")
+    }
+    environment = GeneratedEnvironment(robots, duration=scenario.duration, seed=seed, driven=driven)
+    return scenario, environment
 
 
 @dataclass
@@ -385,7 +428,9 @@ def _label(record: EventRecord, robot: Robot) -> str:
         return f"{record.args[1]} finished"
     if record.name == "SIGNAL_SENT":
         _, name, value, region = record.args
-        return f"signal {name} = {int(value)}" + (f" ({region})" if region else "")
+        return f"signal {name} = {int(value)}" + (
+            f" ({robot.places.name(region)})" if region else ""
+        )
     return record.text.replace(">> ", "").replace(f"[{robot.title}] ", "").rstrip(".")
 
 
@@ -421,6 +466,13 @@ async def _run(
             if record.name == "ENV_UPDATE":
                 _, sensor, value = record.args
                 world.env.append(EnvChange(now, robot.title, str(sensor), bool(value)))
+            elif record.name == "SHOW_TRANSITION" and sim.environment is not None:
+                sim.environment.observe(robot.title, int(record.args[1]))
+                # the assumptions ask the environment to change now: a millisecond later, so
+                # that the scenario it writes replays it in the same order
+                repair = sim.environment.repair(round(now + 0.001, 3), robot.title)
+                if repair is not None:
+                    deployment.spawn(apply(repair, wait=True), name="generated environment")
             kind = _MARKED.get(record.name)
             if kind is not None:
                 world.mark(now, robot.title, kind, _label(record, robot))
@@ -428,16 +480,29 @@ async def _run(
             on_event(record)
 
     deployment.on_event(listen)
+
+    async def apply(step: Step, *, wait: bool = False) -> None:
+        if wait:
+            await clock.sleep_until(step.at)
+        for sensor, value in step.set:
+            for robot in robots:  # known at once to the actions of this very step (a photo)
+                if sensor in robot.sensors:
+                    world.env.append(EnvChange(clock.now(), robot.title, sensor, value))
+            await deployment.command("envManager.SET_ENV", [sensor, value])
+
     async with deployment.running():
+        environment = sim.environment
+        if environment is not None:
+            for at in environment.times:
+                await clock.sleep_until(at)
+                chosen = environment.choose(at, _heading(deployment, robots))
+                if chosen is not None:
+                    await apply(chosen)
         for step in sim.scenario.timeline:
             if step.at > sim.scenario.duration:
                 break  # the timeline is in time order
             await clock.sleep_until(step.at)
-            for sensor, value in step.set:
-                for robot in robots:  # known at once to the actions of this very step (a photo)
-                    if sensor in robot.sensors:
-                        world.env.append(EnvChange(clock.now(), robot.title, sensor, value))
-                await deployment.command("envManager.SET_ENV", [sensor, value])
+            await apply(step)
         await clock.sleep_until(sim.scenario.duration)
         # a robot stopped while it takes off would never end its step (the executor waits for its
         # Start, whose task the stop cancels): end only once every started robot is airborne
@@ -445,6 +510,19 @@ async def _run(
         await deployment.command("simManager.PAUSE")
         await clock.sleep(0.1)
         return clock.now()
+
+
+def _heading(deployment: Any, robots: Sequence[Robot]) -> dict[str, int | None]:
+    """The state each robot's executor is heading for (its transition in progress), if any."""
+    heading: dict[str, int | None] = {}
+    for robot in robots:
+        try:
+            executor = deployment[f"{robot.prefix}Executor"]
+        except KeyError:
+            continue
+        target = getattr(executor, "target", None)
+        heading[robot.title] = target if isinstance(target, int) else None
+    return heading
 
 
 def simulate(
@@ -475,6 +553,11 @@ def simulate(
     result.files["events"] = out / "events.jsonl"
     result.files["telemetry"] = out / "telemetry.jsonl"
     result.files["samples"] = write_samples(sim.world, out / "trajectories.json")
+    if sim.environment is not None:
+        played = sim.environment.scenario(sim.scenario)
+        path = out / "generated-scenario.yaml"
+        write_atomic(path, scenario_yaml(played, sim.environment.seed))
+        result.files["scenario (generated)"] = path
     name = title or " + ".join(r.title for r in sim.robots)
     if trajectories:
         from fprimepy.sim.render import render_trajectories
@@ -493,7 +576,14 @@ def simulate(
 
         for robot in sim.robots:
             points = {p.name: p.point for p in robot.decomposition.pieces}
-            dot, png = write_strategy_pictures(robot.automaton, out, robot.title, points)
+            dot, png = write_strategy_pictures(
+                robot.automaton,
+                out,
+                robot.title,
+                points,
+                places=robot.places.name,
+                goals=robot.goals,
+            )
             result.files[f"strategy {robot.title} (dot)"] = dot
             result.files[f"strategy {robot.title}"] = png
     return result

@@ -1,7 +1,8 @@
 """The map of a project as pieces for the lowering: load, add locative regions, decompose.
 
 Uses :mod:`fprimepy.maps` (``load_map``, ``near``/``within``/``between``, ``decompose``,
-``as_pieces``); the pieces' order fixes the region encoding.
+``as_pieces``); the pieces' order fixes the region encoding. An LTLMoP project keeps the piece
+numbers of its RegionMapping (``keep_numbering``) where its decomposition and ours agree.
 """
 
 from __future__ import annotations
@@ -63,6 +64,8 @@ def decompose_project(
         region_map = region_map.with_regions(*added)
     if project.options.decompose:
         decomposition = maps.decompose(region_map, convexify=project.options.convexify)
+        if project.region_mapping:  # an LTLMoP project: its own piece numbers
+            decomposition = maps.keep_numbering(decomposition, project.region_mapping)
     else:
         decomposition = maps.as_pieces(region_map)
     pieces = [p.name for p in decomposition.pieces]

@@ -139,7 +139,8 @@ class Project:
     spec_path: Path | None = None
     #: GR(1) parts written out: part -> ((formula text, line, column), ...)
     gr1: dict[str, tuple[tuple[str, int, int], ...]] | None = None
-    #: LTLMoP's RegionMapping as stored in the .spec (informational: it is recomputed)
+    #: LTLMoP's RegionMapping as stored in the .spec: the decomposition is recomputed, and its
+    #: pieces keep these names where they agree (``fprimepy.maps.keep_numbering``)
     region_mapping: dict[str, tuple[str, ...]] = field(default_factory=dict)
     disabled: tuple[str, ...] = ()
 

@@ -15,6 +15,7 @@ from typing import Literal
 
 from fprimepy.logic.formula import Formula, Iff, Implies, Next, Var, conj, disj
 from fprimepy.logic.game import RegionEncoding
+from fprimepy.logic.places import PlaceNames
 from fprimepy.spec.formulas import literal
 
 __all__ = ("Regions", "make_encoding")
@@ -65,12 +66,19 @@ class Regions:
         return conj(Iff(Next(Var(b)), Var(b)) for b in self.encoding.bits)
 
     def topology(self) -> Iterable[tuple[str, Formula]]:
-        """``[]( code(i) -> next_code(i) | next_code(j) ...)`` for each piece, j adjacent to i."""
+        """``[]( code(i) -> next_code(i) | next_code(j) ...)`` for each piece, j adjacent to i
+        (in the pieces' order, so that renamed pieces give the same formulas).
+
+        The text names the regions (``from porch go to porch or deck, living``; a piece of a split
+        region as ``left (p1)``)."""
+        names = PlaceNames(self.mapping)
         for piece in self.pieces:
-            targets = [piece, *sorted(self.adjacency.get(piece, frozenset()) - {piece})]
+            near = self.adjacency.get(piece, frozenset())
+            targets = [piece, *(p for p in self.pieces if p in near and p != piece)]
             formula = Implies(self.piece(piece), disj(self.piece(t, True) for t in targets))
-            others = ", ".join(targets[1:]) or "nowhere else"
-            yield f"from {piece} go to {piece} or {others}", formula
+            here = names.name(piece)
+            others = ", ".join(names.name(t) for t in targets[1:]) or "nowhere else"
+            yield f"from {here} go to {here} or {others}", formula
 
     def valid(self, primed: bool) -> Formula:
         """Exactly one piece (one-hot), or a code that names a piece (binary)."""

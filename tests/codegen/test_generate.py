@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -267,3 +268,40 @@ def test_team_link_to_an_unknown_sensor_names_the_line(tmp_path: Path) -> None:
     ) as info:
         generate_team(team, tmp_path / "dep")
     assert info.value.location is not None and info.value.location.line == 10
+
+
+_LINE_MAP = """\
+units: m
+boundary: [[0, 0], [300, 0], [300, 100], [0, 100]]
+regions:
+  - name: r1
+    points: [[0, 0], [100, 0], [100, 100], [0, 100]]
+  - name: r2
+    points: [[100, 0], [200, 0], [200, 100], [100, 100]]
+  - name: r3
+    points: [[200, 0], [300, 0], [300, 100], [200, 100]]
+"""
+
+
+async def test_the_log_names_locative_regions_as_the_sentences_say_them(tmp_path: Path) -> None:
+    (tmp_path / "map.yaml").write_text(_LINE_MAP, encoding="utf-8")
+    (tmp_path / "line.yaml").write_text(
+        "name: line\nsensors: []\nactions: []\nmap: map.yaml\nspecification: |\n"
+        "  Robot starts in r1\n  Visit between r1 and r3\n  Visit r1\n",
+        encoding="utf-8",
+    )
+    folder = tmp_path / "dep"
+    generate(tmp_path / "line.yaml", folder, autostart=0.5)
+    config = json.loads((folder / "line" / "config" / "mission.json").read_text(encoding="utf-8"))
+    # before, the locative region was left out ("$" in its name): "@Region: p2(r2)"
+    assert config["region_names"] == {
+        "p1": ["r1"],
+        "p2": ["r2", "between r1 and r3"],
+        "p3": ["r3"],
+    }
+    dep = run_with(folder)
+    seen: list[EventRecord] = []
+    dep.on_event(seen.append)
+    async with dep.running():
+        await dep.clock.sleep(20.0)
+    assert any(t.endswith("@Region: p2(r2,between r1 and r3).") for t in states(seen))

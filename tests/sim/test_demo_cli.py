@@ -94,14 +94,37 @@ def test_any_mission_file_runs_with_a_scenario_and_duration_given(
     assert (out / "trajectories.png").is_file() and not (out / "run.gif").exists()
 
 
-def test_a_mission_file_without_a_scenario_is_refused(
+def test_a_mission_file_without_a_scenario_runs_in_a_generated_environment(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from fprimepy.demos import SPECS
+
+    # was refused: "no scenario (give --scenario FILE)"
+    monkeypatch.setenv("COLUMNS", "200")
+    spec = str(SPECS / "rescar" / "rescar.yaml")
+    out = tmp_path / "x"
+    args = ["demo", spec, "--out", str(out), "--duration", "30", "--seed", "1", "--no-gif"]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert (
+        "no scenario: a generated environment is used (seed 1, 30 s; each sensor changed now "
+        "and then, only as the strategy accepts)"
+    ) in text
+    assert "rescar: 30.1 s simulated" in text
+    assert "rescarExecutor.ENV_UPDATE: >> [Rescar] Environment Sensor Updates:" in text
+    assert (out / "generated-scenario.yaml").is_file()
+
+
+def test_a_scenario_file_that_is_not_there_is_refused(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     from fprimepy.demos import SPECS
 
     spec = str(SPECS / "rescar" / "rescar.yaml")
-    assert main(["demo", spec, "--out", str(tmp_path / "x")]) == 2
-    assert "no scenario (give --scenario FILE)" in capsys.readouterr().err
+    missing = tmp_path / "nope.yaml"
+    assert main(["demo", spec, "--scenario", str(missing), "--out", str(tmp_path / "x")]) == 2
+    assert f"{missing}: no such scenario file" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
 
 
 def test_real_time_follows_the_wall_clock(tmp_path: Path) -> None:

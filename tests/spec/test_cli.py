@@ -22,7 +22,8 @@ def test_check_prints_propositions_pieces_and_conjunct_counts(
     out = capsys.readouterr().out
     assert "firefighting: propositions" in out
     assert "person, hazardous_item" in out
-    assert "pieces" in out and "p1, p2, p3, p4, p5, p6" in out
+    # LTLMoP's RegionMapping numbers, in the order of the region encoding
+    assert "pieces" in out and "p5, p3, p7, p8, p6, p4" in out
     rows = {line.split()[0]: line.split()[1:] for line in out.splitlines() if "│" in line}
     assert rows["sys_safety"] == ["│", "10", "│", "7"]
     assert rows["sys_liveness"] == ["│", "6", "│", "0"]

@@ -244,8 +244,30 @@ def test_replay_accepts_the_maps_region_names() -> None:
     )
     assert code == 3
     out = console.file.getvalue()  # type: ignore[attr-defined]
-    deck = mapping["deck"][0]
-    assert f"robot region={deck} (deck) radio=0" in out
+    # the robot's place by the region's name (the porch, deck, ... are one piece each)
+    assert "robot region=deck radio=0" in out
     assert "Invalid input: unknown region 'kitchn' (did you mean 'kitchen'?)" in out
     # the porch is not next to the deck
-    assert "Invalid move because it violates: [topology] from " in out
+    assert (
+        "Invalid move because it violates: [topology] from deck go to deck or kitchen, bedroom"
+        in out
+    )
+
+
+def test_synth_explain_names_the_regions_the_user_wrote(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from fprimepy.cli import main
+
+    monkeypatch.setenv("COLUMNS", "300")
+    monkeypatch.setattr("sys.stdin", io.StringIO("region=bedroom\nregion=porch\nquit\n"))
+    spec = str(UNSYNTH / "unsynth_counter.spec")
+    assert main(["synth", "explain", spec]) == 3
+    lines = capsys.readouterr().out.splitlines()
+    # was: "Start: sensors fire=0 person=0; robot region=p3 radio=0" (a piece of our own numbering)
+    assert "Start: sensors fire=0 person=0; robot region=deck radio=0" in lines
+    assert "your move> Robot: region=bedroom radio=0" in lines
+    assert any(
+        line.endswith("violates: [topology] from bedroom go to bedroom or deck, living")
+        for line in lines
+    )

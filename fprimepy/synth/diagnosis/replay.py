@@ -1,8 +1,8 @@
 """``explain``: replay the environment's counterstrategy against the user (LTLMoP's Mopsy).
 
 fprimepy plays the environment with its winning counterstrategy; the user plays the robot by typing
-the next values of the system's propositions (``region=p3 attack=1``; unnamed ones keep their
-values). A move that breaks the robot's safety is refused with the sentences it violates; when the
+the next values of the system's propositions (``region=porch attack=1``, or a piece:
+``region=p3``; unnamed ones keep their values). A move that breaks the robot's safety is refused with the sentences it violates; when the
 robot has no allowed move left, the game ends with "Checkmate: no possible system moves."
 """
 
@@ -15,6 +15,7 @@ from rich.console import Console
 
 from fprimepy.logic import GR1Game, RegionEncoding
 from fprimepy.logic.formula import evaluate
+from fprimepy.logic.places import PlaceNames
 from fprimepy.synth.diagnosis.counterstrategy import (
     Counterstrategy,
     Memory,
@@ -42,7 +43,7 @@ class _Board:
 
     ``region_names`` maps the user's region names to the pieces of the decomposed map (LTLMoP's
     RegionMapping): a name made of one piece can be typed instead of the piece, and pieces are
-    shown with the names they belong to.
+    shown by the names they belong to (``porch``; ``left (p1)`` when the piece matters).
     """
 
     def __init__(self, game: GR1Game, region_names: Mapping[str, Sequence[str]]) -> None:
@@ -50,23 +51,20 @@ class _Board:
         self.enc: RegionEncoding | None = game.region_encoding
         self.bits = set(self.enc.bits) if self.enc is not None else set()
         self.props = [v for v in game.sys_vars if v not in self.bits]
+        self.places = PlaceNames(region_names)
         self.aliases = {name: tuple(pieces) for name, pieces in region_names.items() if pieces}
-        self.names_of: dict[str, list[str]] = {}
-        for name, pieces in self.aliases.items():
-            for piece in pieces:
-                self.names_of.setdefault(piece, []).append(name)
 
     def region_text(self, values: Valuation) -> str:
+        """``region=porch``; ``region=left (p1)`` for a piece of a split region."""
         assert self.enc is not None
         piece = self.enc.region_of(values)
-        names = [n for n in self.names_of.get(piece or "", []) if n != piece]
-        return f"region={piece}" + (f" ({'/'.join(names)})" if names else "")
+        return f"region={self.places.name(piece)}" if piece is not None else "region=?"
 
     def region_values(self, raw: str) -> Valuation | str:
         assert self.enc is not None
         if raw in self.enc.regions:
             return self.enc.valuation_of(raw)
-        pieces = self.aliases.get(raw)
+        pieces = self.aliases.get(raw) or self.places.pieces(raw) or None
         if pieces is not None and len(pieces) == 1:
             return self.enc.valuation_of(pieces[0])
         if pieces is not None:
@@ -208,8 +206,9 @@ def explain(
 ) -> int:
     """Print the diagnosis, then let the user play the robot against the counterstrategy.
 
-    ``region_names`` (e.g. ``CompiledSpec.decomposition.mapping``) lets the user type the map's
-    region names (``region=porch``) for the decomposed pieces.
+    ``region_names`` (e.g. ``CompiledSpec.regions.mapping``) shows the robot's place by the map's
+    region names (``region=porch``; ``region=left (p1)`` for a piece of a split region) and lets
+    the user type them for the decomposed pieces.
 
     Returns 0 when the game is realizable (there is nothing to replay), else 3 (the exit code of a
     specification without a strategy) once the robot is checkmated or the user quits.
