@@ -84,7 +84,7 @@ def _show(args: argparse.Namespace) -> int:
         console.print("route: " + " -> ".join(route))
     if args.output:
         written = render_map(region_map, pieces, args.output, route=route)
-        console.print(f"wrote {written}")
+        console.print(f"wrote {written}", markup=False, soft_wrap=True)  # a path, never wrapped
     return 0
 
 
@@ -100,5 +100,5 @@ def _decompose(args: argparse.Namespace) -> int:
     console.print(pieces)
     if args.output:
         written = write_decomposition(pieces, args.output)
-        console.print(f"wrote {written}")
+        console.print(f"wrote {written}", markup=False, soft_wrap=True)  # a path, never wrapped
     return 0

@@ -105,7 +105,7 @@ def _report(done: Scaffold) -> int:
 
     console = Console(highlight=False, soft_wrap=True)
     for path in done.written:
-        console.print(f"wrote {path}", markup=False)
+        console.print(f"wrote {path}", markup=False, soft_wrap=True)
     console.print("next:", markup=False)
     for command in done.next:
         console.print(f"  {command}", markup=False)

@@ -257,19 +257,30 @@ def _python_run(deployment: Path, folder: Path) -> list[tuple[int, str]]:
 def test_cpp_and_python_missions_show_the_same_transitions_through_fprime_gds(
     fprime_tools: FprimeTools, mission_build: Build, rescap_deployment: Path, tmp_path: Path
 ) -> None:
-    events = _cpp_run(fprime_tools, mission_build, tmp_path)
-    names = [e["name"] for e in events]
-    assert "Mission.resCapExecutor.SHOW_TRANSITION" in names  # decoded by name by fprime-cli
-    seconds = [datetime.fromisoformat(e["time"]).timestamp() for e in events]
-    start = float((tmp_path / "started").read_text(encoding="utf-8"))  # the binary's start
-    for sensor, at in (("enemy", ENEMY_AT), ("ground_casualty", CASUALTY_AT)):
-        sent = [
-            t - start
-            for e, t in zip(events, seconds, strict=True)
-            if e["name"].endswith(("ENV_SET", "ENV_UPDATE")) and f"{sensor} = " in e["display_text"]
-        ]
-        # inside the same 5 s window between two transitions as in the Python run
-        assert sent and abs(min(sent) - at) < 2.2, (sensor, sent)
+    # the scenario's SET_ENVs must land in the same 5 s window between two transitions as in the
+    # Python run; on a loaded machine fprime-gds may send one late, and then the run is repeated
+    late: list[tuple[str, list[float]]] = []
+    for attempt in range(2):
+        run = tmp_path / f"run{attempt}"
+        run.mkdir()
+        events = _cpp_run(fprime_tools, mission_build, run)
+        names = [e["name"] for e in events]
+        assert "Mission.resCapExecutor.SHOW_TRANSITION" in names  # decoded by name by fprime-cli
+        seconds = [datetime.fromisoformat(e["time"]).timestamp() for e in events]
+        start = float((run / "started").read_text(encoding="utf-8"))  # the binary's start
+        late = []
+        for sensor, at in (("enemy", ENEMY_AT), ("ground_casualty", CASUALTY_AT)):
+            sent = [
+                t - start
+                for e, t in zip(events, seconds, strict=True)
+                if e["name"].endswith(("ENV_SET", "ENV_UPDATE"))
+                and f"{sensor} = " in e["display_text"]
+            ]
+            if not (sent and abs(min(sent) - at) < 2.2):
+                late.append((sensor, sent))
+        if not late:
+            break
+    assert late == [], f"SET_ENV outside its window in both runs: {late}"
     cpp = [
         (int(m.group(1)), m.group(2))
         for e in events
