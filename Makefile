@@ -45,7 +45,7 @@ test: $(TEST_STAMP) fprime-venv
 	$(BIN)/ruff check fprimepy components tests tools
 	$(BIN)/ruff format --check fprimepy components tests tools
 	$(BIN)/mypy
-	$(BIN)/pytest
+	$(BIN)/pytest -n auto --dist loadgroup
 
 bench: $(TEST_STAMP)
 	for b in tools/bench/*.py; do $(BIN)/python $$b || exit 1; done
