@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ("FprimepyError", "InputError", "Location", "RuntimeFault")
+__all__ = ("FprimepyError", "InputError", "Location", "RuntimeFault", "brief")
 
 
 @dataclass(frozen=True)
@@ -58,14 +58,58 @@ class InputError(FprimepyError):
         return f"{self.location}: {self.message}"
 
     def context(self) -> str:
-        """The one-line message, then the offending line and a caret, when known."""
-        text = str(self)
+        """The one-line message, then the offending line and a caret, when known.
+
+        A long line is shown as the :data:`SHOWN` characters around the column (``...`` where it
+        is cut), and a message longer than :data:`LONGEST` is cut in its middle, so that one bad
+        line of 30 KB prints a few lines, not 30 KB.
+        """
+        text = _cut(str(self), LONGEST)
         if self.source_line is None:
             return text
-        caret = ""
-        if self.location is not None and self.location.col is not None:
-            caret = "\n" + " " * (self.location.col - 1) + "^"
-        return f"{text}\n{self.source_line.rstrip()}{caret}"
+        col = self.location.col if self.location is not None else None
+        line, at = _excerpt(self.source_line.rstrip(), col)
+        caret = "" if at is None else "\n" + " " * (at - 1) + "^"
+        return f"{text}\n{line}{caret}"
+
+
+#: the most characters of a message :meth:`InputError.context` prints
+LONGEST = 400
+#: the most characters of a source line :meth:`InputError.context` prints
+SHOWN = 100
+
+
+def _cut(text: str, longest: int) -> str:
+    if len(text) <= longest:
+        return text
+    return text[: longest - 100] + " ... " + text[-95:]
+
+
+def _excerpt(line: str, col: int | None) -> tuple[str, int | None]:
+    """``line`` as printed under a message (tabs as spaces, control characters as U+FFFD, at most
+    :data:`SHOWN` characters around ``col``), and where ``col`` is in it."""
+    line = "".join(
+        " " if c == "\t" else "\ufffd" if ord(c) < 0x20 or 0x7F <= ord(c) < 0xA0 else c
+        for c in line
+    )
+    if len(line) <= SHOWN:
+        return line, col
+    if col is None:
+        return line[: SHOWN - 3] + "...", None
+    start = max(0, min(col - 1 - SHOWN // 2, len(line) - SHOWN))
+    end = start + SHOWN
+    head = "..." if start > 0 else ""
+    tail = "..." if end < len(line) else ""
+    return head + line[start:end] + tail, col - start + len(head)
+
+
+def brief(text: str, longest: int = 40) -> str:
+    """``repr(text)`` for a message, cut in its middle when longer than ``longest`` characters
+    (a name or token of 5,000 characters is shown as its start and end)."""
+    if len(text) <= longest:
+        return repr(text)
+    keep = max(4, longest // 2 - 2)
+    return repr(text[:keep]) + "..." + repr(text[-keep:])
 
 
 class RuntimeFault(FprimepyError):

@@ -5,9 +5,9 @@ package of ``fprimepy`` (``fprimepy.core``, ``fprimepy.spec``, ...), the façade
 or ``fprimepy.components`` (the on-board components, ``components/`` in the repository). The rules:
 
 * the bottom layers import only what is listed for them in :data:`ONLY` (``core`` nothing of ours
-  but ``errors``/``files``, ``logic`` nothing but ``errors``, ``formats`` and ``maps`` only
-  ``logic``, ``spec``, ``synth`` and ``verify`` only ``logic`` and ``formats``, so never each
-  other, ...);
+  but ``errors``/``files``/``reading``, ``logic`` nothing but ``errors``, ``formats`` and ``maps``
+  only ``logic``, ``spec``, ``synth`` and ``verify`` only ``logic`` and ``formats``, so never
+  each other, ...);
 * the rest never import what :data:`NEVER` lists (``gds``, ``sim``, ``fpp``, ``transport`` not
   each other nor the front end, solver and generator; on-board components not the ground system;
   library code not ``cli``);
@@ -32,13 +32,14 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
-_BASE = {"fprimepy.errors", "fprimepy.files", "fprimepy.version"}
+_BASE = {"fprimepy.errors", "fprimepy.files", "fprimepy.reading", "fprimepy.version"}
 
 #: layer -> the only layers of ours it may import (besides itself)
 ONLY: dict[str, set[str]] = {
     "fprimepy.errors": set(),
     "fprimepy.version": set(),
     "fprimepy.files": {"fprimepy.errors"},
+    "fprimepy.reading": {"fprimepy.errors"},
     "fprimepy.core": _BASE,
     "fprimepy.logic": {"fprimepy.errors"},
     "fprimepy.formats": _BASE | {"fprimepy.logic"},

@@ -12,15 +12,29 @@ environment change (from the EnvManager, handled as soon as it arrives, not at t
 When no successor matches (the environment broke an assumption) it emits ``ASSUMPTION_VIOLATED``
 naming the assumption's sentence, and applies the mission's policy: ``hold`` (stay, stop moving),
 ``stop`` (pause the mission) or ``continue`` (jump to the closest state matching the sensed values).
+
+``LOAD_STRATEGY`` reads, parses and checks the new strategy in a worker thread
+(:meth:`~fprimepy.core.clock.Clock.to_thread`), so the rest of the deployment keeps running (the
+executor's own messages wait for it). It refuses, with ``STRATEGY_REFUSED`` and EXECUTION_ERROR,
+a path that is not a regular file (a FIFO, ``/dev/zero``), a file over :data:`MAX_STRATEGY_BYTES`,
+one that is not a strategy, and a strategy with a state that cannot go on: no successor, or none
+for some values of the executor's sensors that its environment assumptions allow
+(:func:`~fprimepy.components.mission.strategy.find_gap`). The old strategy runs until the new one
+is accepted.
 """
 
 from __future__ import annotations
 
+import codecs
+import gc
 import random
-from collections.abc import Mapping, Sequence
+import re
+import threading
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, NoReturn
 
 from fprimepy import (
     U32,
@@ -52,13 +66,27 @@ from fprimepy.components.mission.ports import (
     Signal,
     Wake,
 )
-from fprimepy.logic import Automaton, Formula
+from fprimepy.errors import InputError, Location
+from fprimepy.files import FileRefusedError, read_limited
+from fprimepy.logic import Automaton, AutState, Formula
 from fprimepy.logic.formula import evaluate
 
-__all__ = ("Assumption", "Executor", "Policy", "SignalRule")
+__all__ = ("MAX_STRATEGY_BYTES", "Assumption", "Executor", "Policy", "SignalRule")
 
 Policy = Literal["hold", "stop", "continue"]
 MAX_ACTIONS = 16
+MAX_STRATEGY_BYTES = 64 << 20  # 64 MiB: the largest strategy file the executor reads
+_JSON = re.compile(r"\s*\{")
+
+
+@dataclass(frozen=True)
+class Checked:
+    """A strategy file read and checked by LOAD_STRATEGY: the automaton unless refused, the gap
+    that refused it, and its state equal to the current one."""
+
+    aut: Automaton | None
+    gap: strat.Gap | None
+    same: int | None
 
 
 @dataclass(frozen=True)
@@ -161,9 +189,46 @@ class Executor(ActiveComponent):
             self.aut = self._load(self.strategy_path)
 
     def _load(self, path: str) -> Automaton:
-        from fprimepy.formats import read_automaton
+        """Read and parse a strategy file (blocking: at setup, or in a worker thread).
 
-        return read_automaton(Path(path), env_vars=self.sensor_names or None, sys_vars=None)
+        Raises:
+            InputError: if it is not a regular file of at most :data:`MAX_STRATEGY_BYTES` (a
+                :class:`~fprimepy.files.FileRefusedError`) or not a strategy.
+        """
+        from fprimepy.formats import from_json, parse_aut_text, spec_sensors
+
+        data = read_limited(path, MAX_STRATEGY_BYTES)
+        with _collector_paused(len(data)):
+            text = _text(data, path)
+            del data
+            if Path(path).suffix.lower() == ".json" or _JSON.match(text):
+                return from_json(text, file=path)
+            env = self.sensor_names or None
+            spec = Path(path).with_suffix(".spec")
+            if env is None and spec.is_file():  # LTLMoP's convention: the sensors of the .spec
+                env = spec_sensors(_text(read_limited(spec, MAX_STRATEGY_BYTES), str(spec)))
+            return parse_aut_text(text, env_vars=env, file=path)
+
+    def _load_checked(self, path: str, now: AutState | None) -> Checked:
+        """:meth:`_load`, checked (blocking: in a worker thread, which also frees a refused
+        strategy): where it could not go on, and its lowest state equal to ``now`` (inputs and
+        outputs), if any."""
+        aut = self._load(path)
+        gap = strat.find_gap(aut, self.sensor_names, [a.formula for a in self.assumptions])
+        if gap is not None:
+            return Checked(None, gap, None)
+        same = None
+        if now is not None:
+            inputs, outputs = dict(now.inputs), dict(now.outputs)
+            same = min(
+                (
+                    sid
+                    for sid, s in aut.states.items()
+                    if dict(s.inputs) == inputs and dict(s.outputs) == outputs
+                ),
+                default=None,
+            )
+        return Checked(aut, None, same)
 
     # -------------------------------------------------------------- control
     @async_input(ExeCtrl)
@@ -409,33 +474,40 @@ class Executor(ActiveComponent):
 
     # -------------------------------------------------------------- strategy reload
     @command(opcode=0, kind="async")
-    def LOAD_STRATEGY(self, path: String[200]) -> None:
+    async def LOAD_STRATEGY(self, path: String[200]) -> None:
         """Replace the strategy, keeping the run going from the equivalent state."""
+        now = (
+            self.aut.states[self.current]
+            if self.aut is not None and self.current is not None
+            else None
+        )
         try:
-            new = self._load(path)
+            checked = await self.clock.to_thread(self._load_checked, path, now)
+        except FileRefusedError as exc:
+            self._refuse(path, exc.reason)
+        except InputError as exc:
+            line = exc.location.line if exc.location is not None else None
+            self._refuse(path, f"not a strategy: {f'line {line}: ' if line else ''}{exc.message}")
         except Exception as exc:
-            self.STRATEGY_REFUSED(self.mission, path, f"cannot read it: {exc}")
-            raise CommandError(CmdResponse.EXECUTION_ERROR, str(exc)) from None
-        if self.current is None or self.aut is None:
-            self.aut = new
+            self._refuse(path, f"cannot read it: {type(exc).__name__}: {exc}")
+        if checked.gap is not None:
+            self._refuse(path, f"{checked.gap.reason}: the robot would stop there")
+        assert checked.aut is not None
+        if now is None:
+            self.aut = checked.aut
             self.STRATEGY_LOADED(self.mission, path, 0)
             return
-        state = self.aut.states[self.current]
-        same = [
-            sid
-            for sid, s in sorted(new.states.items())
-            if dict(s.inputs) == dict(state.inputs) and dict(s.outputs) == dict(state.outputs)
-        ]
-        if not same:
-            self.STRATEGY_REFUSED(
-                self.mission, path, f"no state matches the current state #{self.current}"
-            )
-            raise CommandError(CmdResponse.EXECUTION_ERROR, "current state not in the new strategy")
-        self.aut = new
-        self._commit(same[0])
-        self.STRATEGY_LOADED(self.mission, path, same[0])
+        if checked.same is None:
+            self._refuse(path, f"no state matches the current state #{self.current}")
+        self.aut = checked.aut
+        self._commit(checked.same)
+        self.STRATEGY_LOADED(self.mission, path, checked.same)
         if self.running:
             self._plan()
+
+    def _refuse(self, path: str, reason: str) -> NoReturn:
+        self.STRATEGY_REFUSED(self.mission, path, reason[:200])
+        raise CommandError(CmdResponse.EXECUTION_ERROR, reason)
 
     # -------------------------------------------------------------- texts
     def describe(self, state: int) -> str:
@@ -513,3 +585,63 @@ class Executor(ActiveComponent):
     def STRATEGY_REFUSED(
         self, mission: String[40], path: String[200], reason: String[200]
     ) -> None: ...
+
+
+_PIECE = 1 << 20
+
+
+def _text(data: bytes, path: str) -> str:
+    """``data`` decoded as strict UTF-8, a MiB at a time (so that a thread decoding a large file
+    does not hold the interpreter lock for long)."""
+    decoder = codecs.getincrementaldecoder("utf-8")()
+    parts: list[str] = []
+    for start in range(0, len(data), _PIECE):
+        try:
+            parts.append(decoder.decode(data[start : start + _PIECE]))
+        except UnicodeDecodeError as exc:
+            at = start - len(decoder.getstate()[0]) + exc.start
+            raise InputError(
+                f"not UTF-8 text (byte {at} is {data[at]:#04x})", Location(path)
+            ) from None
+    try:
+        parts.append(decoder.decode(b"", final=True))
+    except UnicodeDecodeError:
+        raise InputError("not UTF-8 text (it ends inside a character)", Location(path)) from None
+    return "".join(parts)
+
+
+_BIG = 1 << 20  # a strategy file this large is built with the collector paused
+_gc_lock = threading.Lock()
+_gc_paused = 0  # loads in progress that paused the cyclic garbage collector
+_gc_was_enabled = False
+
+
+@contextmanager
+def _collector_paused(size: int) -> Iterator[None]:
+    """For a strategy file of ``size`` bytes over :data:`_BIG`: no cyclic garbage collection while
+    it is built (by LOAD_STRATEGY's worker thread, or at setup), and what was built frozen
+    (:func:`gc.freeze`) when it was.
+
+    Each collection scans the whole young heap holding the interpreter lock: building a large
+    automaton (a million objects) would stall the event loop for a fraction of a second at each
+    collection, and so would the first collection after it. The automaton makes no reference
+    cycles (it is freed by reference counting), so the collector has nothing to find in it. The
+    collector runs again (if it did) when the last load ends.
+    """
+    global _gc_paused, _gc_was_enabled
+    if size <= _BIG:
+        yield
+        return
+    with _gc_lock:
+        if _gc_paused == 0:
+            _gc_was_enabled = gc.isenabled()
+            gc.disable()
+        _gc_paused += 1
+    try:
+        yield
+        gc.freeze()
+    finally:
+        with _gc_lock:
+            _gc_paused -= 1
+            if _gc_paused == 0 and _gc_was_enabled:
+                gc.enable()

@@ -5,19 +5,26 @@
   then the lowest id) or seeded-random, so a run can be replayed.
 * :func:`transition_actions` (Algorithm 3-2, ``Strategy::runSingleTransition``): the actions to start
   and to stop between two states.
+* :func:`find_gap`: a state where the strategy cannot go on (no successor matches some sensed values
+  the environment assumptions allow), checked before a strategy is run.
 """
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from fprimepy.logic import Automaton, AutState
+from fprimepy.logic import Automaton, AutState, Formula
+from fprimepy.logic.formula import evaluate
 
 __all__ = (
+    "MAX_CHECKED_SENSORS",
+    "Gap",
     "Transition",
     "closest_state",
+    "find_gap",
     "initial_state",
     "matching_successors",
     "next_state",
@@ -93,3 +100,103 @@ def transition_actions(
     start = tuple(a for a in actions if new.outputs.get(a, False) and not cur.outputs.get(a, False))
     stop = tuple(a for a in actions if cur.outputs.get(a, False) and not new.outputs.get(a, False))
     return Transition(start, stop, aut.region(nxt))
+
+
+MAX_CHECKED_SENSORS = 16  # find_gap tries every valuation of at most this many sensors
+
+
+@dataclass(frozen=True)
+class Gap:
+    """Where a strategy cannot go on: in ``state``, for the sensed values ``sensed`` (``None``: for
+    any), as ``reason`` says."""
+
+    state: int
+    sensed: Mapping[str, bool] | None
+    reason: str
+
+
+def _admissible(
+    assumptions: Sequence[Formula], current: dict[str, bool], sensed: dict[str, bool]
+) -> bool:
+    for formula in assumptions:
+        try:
+            if not evaluate(formula, current, sensed):
+                return False
+        except KeyError:  # it speaks of something else: it does not rule these values out
+            continue
+    return True
+
+
+def find_gap(
+    aut: Automaton,
+    sensors: Sequence[str],
+    assumptions: Sequence[Formula] = (),
+    *,
+    max_sensors: int = MAX_CHECKED_SENSORS,
+) -> Gap | None:
+    """The first state (by id) from which the strategy cannot go on, or ``None``: a state without
+    successors, a successor that is not a state, or sensed values no successor matches although
+    the environment ``assumptions`` (safety formulas over the current state and the next sensed
+    values) allow them. A sensor a successor does not mention matches either value, as in
+    :func:`next_state`. Every valuation of the ``sensors`` is tried when there are at most
+    ``max_sensors`` of them; with more, those no state mentions are left out (they match
+    anything), and when even the others are too many only the first two checks are made.
+    """
+    names = tuple(sensors)
+    if len(names) > max_sensors:
+        mentioned = {n for state in aut.states.values() for n in state.inputs}
+        names = tuple(n for n in names if n in mentioned)
+    valuations = (
+        list(itertools.product((False, True), repeat=len(names)))
+        if len(names) <= max_sensors
+        else None
+    )
+    complete: dict[object, tuple[bool, ...] | None] = {}  # successor patterns (+ state) -> gap
+    for sid in sorted(aut.states):
+        state = aut.states[sid]
+        if not state.successors:
+            return Gap(sid, None, f"state #{sid} has no successor")
+        patterns: set[tuple[bool | None, ...]] = set()
+        for nxt in state.successors:
+            succ = aut.states.get(nxt)
+            if succ is None:
+                return Gap(sid, None, f"successor #{nxt} of state #{sid} is not a state")
+            patterns.add(tuple(succ.inputs.get(n) for n in names))
+        if valuations is None:
+            continue
+        current = {**dict(state.inputs), **dict(state.outputs)}
+        key: object = frozenset(patterns)
+        if assumptions:
+            key = (key, tuple(sorted(current.items())))
+        if key not in complete:
+            complete[key] = _uncovered(patterns, valuations, names, assumptions, current)
+        missing = complete[key]
+        if missing is not None:
+            sensed = dict(zip(names, missing, strict=True))
+            text = " ".join(f"{n}[{int(v)}]" for n, v in sensed.items())
+            return Gap(sid, sensed, f"state #{sid} has no successor for {text}")
+    return None
+
+
+def _uncovered(
+    patterns: set[tuple[bool | None, ...]],
+    valuations: list[tuple[bool, ...]],
+    names: tuple[str, ...],
+    assumptions: Sequence[Formula],
+    current: dict[str, bool],
+) -> tuple[bool, ...] | None:
+    """The first admissible valuation no pattern matches (``None`` is a wildcard), if any."""
+    exact = all(None not in p for p in patterns)
+    if exact and len(patterns) == len(valuations):
+        return None
+    for values in valuations:
+        if exact:
+            if values in patterns:
+                continue
+        elif any(
+            all(p is None or p == v for p, v in zip(pat, values, strict=True)) for pat in patterns
+        ):
+            continue
+        if _admissible(assumptions, current, dict(zip(names, values, strict=True))):
+            return values
+    return None

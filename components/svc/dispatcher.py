@@ -4,6 +4,15 @@ Components register their opcodes through ``compCmdReg[i]``; the dispatcher then
 with that opcode out of ``compCmdSend[i]`` and reports its completion. Commands come in through
 ``seqCmdBuff[k]`` (from a sequencer or ground link; the response goes back out of
 ``seqCmdStatus[k]``) or from Python through :meth:`CommandDispatcher.submit`.
+
+A command whose routing call fails (the component is on another node that is not reachable, its
+queue refuses the command ...) completes at once with ``EXECUTION_ERROR``, like any other error
+(``OpCodeError``; its source and future get the response) and nothing stays pending; the exception
+is reported as a ``HandlerFault`` event.
+
+Nothing limits :meth:`~CommandDispatcher.submit` (it queues past capacity, as a ``block`` sender
+does): a source outside the components, such as a ground link, waits for
+:meth:`~CommandDispatcher.wait_room` first so the queue stays bounded, its commands in half of it.
 """
 
 from __future__ import annotations
@@ -66,6 +75,9 @@ class CommandDispatcher(ActiveComponent):
 
     @async_input(CmdResponsePort, queue_full="block")
     def compCmdStat(self, index: int, opcode: int, seq: int, response: CmdResponse) -> None:
+        self._complete(opcode, seq, response)
+
+    def _complete(self, opcode: int, seq: int, response: CmdResponse) -> None:
         pending = self._pending.pop(seq, None)
         if response == CmdResponse.OK:
             self.OpCodeCompleted(opcode)
@@ -82,10 +94,41 @@ class CommandDispatcher(ActiveComponent):
             future.set_result(CmdResponse(response))
 
     def submit(self, opcode: int, args: Any = None) -> asyncio.Future[CmdResponse]:
-        """Queue a command from Python (a console, a test, a ground link); the future holds its response."""
+        """Queue a command from Python (a console, a test, a ground link); the future holds its
+        response. It is queued even when the queue is full: see :meth:`wait_room`."""
         future: asyncio.Future[CmdResponse] = asyncio.get_running_loop().create_future()
         self._put("submit", 0, "block", self._dispatch, (opcode, 0, args, None, future))
         return future
+
+    def room(self) -> int:
+        """Places left for commands from a source that is no component (0 or less: none).
+
+        Such commands may take half the queue; the other half stays for the responses of the
+        commands in progress, so that a component answering a command is not left waiting for
+        room behind new commands (and, if the dispatcher waits on that component's queue,
+        forever).
+        """
+        q = self._queue
+        assert q is not None
+        return self._command_places - len(q)
+
+    async def wait_room(self) -> None:
+        """Return once :meth:`room` is positive (what a source that is no component awaits
+        before :meth:`submit`, so that it waits instead of growing the queue)."""
+        q = self._queue
+        assert q is not None
+        await q.wait_space(below=self._command_places)
+
+    @property
+    def _command_places(self) -> int:
+        q = self._queue
+        assert q is not None
+        return max(1, q.capacity // 2)
+
+    @property
+    def pending_commands(self) -> int:
+        """Commands dispatched and not yet answered."""
+        return len(self._pending)
 
     def _dispatch(
         self,
@@ -110,7 +153,11 @@ class CommandDispatcher(ActiveComponent):
         self._dispatched += 1
         self.CommandsDispatched.write(self._dispatched)
         self.OpCodeDispatched(opcode, port)
-        self.compCmdSend[port](opcode, seq, args)
+        try:
+            self.compCmdSend[port](opcode, seq, args)
+        except Exception as exc:  # e.g. a component on a node that is away
+            self._complete(opcode, seq, CmdResponse.EXECUTION_ERROR)
+            self._fault(f"compCmdSend[{port}]", exc)
 
     # -------------------------------------------------------------- own commands
     @command(opcode=0)

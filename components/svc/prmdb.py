@@ -4,7 +4,11 @@ The file is a big-endian CRC32 of the records (``zlib.crc32(records) ^ 0xFFFFFFF
 ``fprime-prm-write`` writes it), then one record per parameter: ``0xA5``, a U32 record size
 (4 + value size), the U32 parameter id and the serialized value. It is written atomically (a
 temporary file, fsync, rename). A damaged file is reported with an event and the table starts empty,
-so every component uses its defaults.
+so every component uses its defaults; so is a path that is not a regular file (a FIFO, ``/dev/zero``:
+refused without opening it for a blocking read) or a file over :data:`MAX_PARAMETER_FILE_BYTES`.
+The file is read at setup, before anything runs; ``PRM_SAVE_FILE`` writes it in a worker thread
+(:meth:`~fprimepy.core.clock.Clock.to_thread`), so the deployment keeps running meanwhile, and
+refuses a table whose file would be over the limit (``PrmFileWriteError``).
 """
 
 from __future__ import annotations
@@ -12,11 +16,13 @@ from __future__ import annotations
 import struct
 import zlib
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from fprimepy import (
     U32,
     ActiveComponent,
+    CmdResponse,
+    CommandError,
     ParamValid,
     Severity,
     String,
@@ -26,11 +32,18 @@ from fprimepy import (
     guarded_input,
 )
 from fprimepy.core.fw import PrmGet, PrmSet
-from fprimepy.files import write_atomic
+from fprimepy.files import (
+    FileRefusedError,
+    check_replaceable,
+    read_limited,
+    size_text,
+    write_atomic,
+)
 
-__all__ = ("PrmDb", "read_parameter_file", "write_parameter_file")
+__all__ = ("MAX_PARAMETER_FILE_BYTES", "PrmDb", "read_parameter_file", "write_parameter_file")
 
 DELIMITER = 0xA5
+MAX_PARAMETER_FILE_BYTES = 1 << 20  # 1 MiB: the largest parameter file read or written
 
 
 class ParameterFileError(ValueError):
@@ -77,8 +90,14 @@ def decode_parameters(data: bytes) -> dict[int, bytes]:
     return table
 
 
-def read_parameter_file(path: Path) -> dict[int, bytes]:
-    return decode_parameters(path.read_bytes())
+def read_parameter_file(path: Path, limit: int = MAX_PARAMETER_FILE_BYTES) -> dict[int, bytes]:
+    """The table in the parameter file ``path``.
+
+    Raises:
+        FileRefusedError: if it is not a regular file of at most ``limit`` bytes.
+        ParameterFileError: if its contents are damaged.
+    """
+    return decode_parameters(read_limited(path, limit))
 
 
 def write_parameter_file(path: Path, table: dict[int, bytes]) -> None:
@@ -108,9 +127,9 @@ class PrmDb(ActiveComponent):
             self.table = {}
             self.PrmFileReadError(str(self.path), exc.stage, exc.record)
             return
-        except OSError as exc:
+        except FileRefusedError as exc:
             self.table = {}
-            self.PrmFileReadError(str(self.path), exc.strerror or str(exc), 0)
+            self.PrmFileReadError(str(self.path), exc.reason, 0)
             return
         self.PrmFileLoadComplete(len(self.table))
 
@@ -132,20 +151,53 @@ class PrmDb(ActiveComponent):
             self.PrmIdUpdated(id)
 
     @command(opcode=0, kind="async")
-    def PRM_SAVE_FILE(self) -> None:
+    async def PRM_SAVE_FILE(self) -> None:
         """Write every parameter to the parameter file."""
-        self._save()
+        data = self._encoded()
+        assert self.path is not None
+        try:
+            await self.clock.to_thread(write_atomic, self.path, data, durable=True)
+        except OSError as exc:
+            self._write_failed(f"cannot write it: {exc.strerror or exc}")
+        self._saved()
 
-    def _save(self) -> None:
+    def _encoded(self) -> bytes:
+        """The file's bytes; refused (an event, EXECUTION_ERROR) without a path, over the limit,
+        or when the path is not a regular file (a device, a FIFO: it would be replaced)."""
         if self.path is None:
             raise ValueError(f"{self.name} has no parameter file path")
-        write_parameter_file(self.path, self.table)
+        try:
+            check_replaceable(self.path)
+        except FileRefusedError as exc:
+            self._write_failed(exc.reason)
+        data = encode_parameters(self.table)
+        if len(data) > MAX_PARAMETER_FILE_BYTES:
+            self._write_failed(
+                f"{len(data)} bytes, more than the limit of {MAX_PARAMETER_FILE_BYTES} bytes "
+                f"({size_text(MAX_PARAMETER_FILE_BYTES)})"
+            )
+        return data
+
+    def _write_failed(self, reason: str) -> NoReturn:
+        self.PrmFileWriteError(str(self.path), reason)
+        raise CommandError(CmdResponse.EXECUTION_ERROR, reason)
+
+    def _saved(self) -> None:
         self._dirty = False
         self.PrmFileSaveComplete(len(self.table))
 
     def shutdown(self) -> None:
-        if self.save_on_shutdown and self._dirty and self.path is not None:
-            self._save()
+        """Save what changed (blocking: the deployment has stopped)."""
+        if not (self.save_on_shutdown and self._dirty and self.path is not None):
+            return
+        try:
+            write_atomic(self.path, self._encoded(), durable=True)
+        except CommandError:
+            return  # reported
+        except OSError as exc:
+            self.PrmFileWriteError(str(self.path), f"cannot write it: {exc.strerror or exc}")
+            return
+        self._saved()
 
     @event(
         Severity.WARNING_HI, "Parameter file {} unreadable: {} at record {}; using defaults", id=0
@@ -163,3 +215,6 @@ class PrmDb(ActiveComponent):
 
     @event(Severity.ACTIVITY_LO, "Parameter id {x} updated", id=4)
     def PrmIdUpdated(self, id: U32) -> None: ...
+
+    @event(Severity.WARNING_HI, "Parameter file {} not written: {}", id=5)
+    def PrmFileWriteError(self, file: String[200], reason: String[120]) -> None: ...

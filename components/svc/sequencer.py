@@ -31,11 +31,32 @@ from fprimepy import (
     telemetry,
 )
 from fprimepy.core.fw import Cmd, CmdResponsePort
-from fprimepy.errors import InputError
+from fprimepy.errors import InputError, Location
+from fprimepy.files import read_limited
 from fprimepy.topology.dictionary import CommandDef, Dictionary
-from fprimepy.topology.sequence import Sequence, Step, load_sequence, run_sequence
+from fprimepy.topology.sequence import Sequence, Step, parse_sequence, run_sequence
 
-__all__ = ("CmdSequencer",)
+__all__ = ("MAX_SEQUENCE_BYTES", "CmdSequencer", "read_sequence")
+
+MAX_SEQUENCE_BYTES = 1 << 20  # 1 MiB: the largest sequence file CS_RUN reads
+
+
+def read_sequence(path: str, dictionary: Dictionary) -> Sequence:
+    """Read and check a sequence file (blocking).
+
+    Raises:
+        InputError: if it is not a regular file of at most :data:`MAX_SEQUENCE_BYTES` bytes of
+            UTF-8 text (a :class:`~fprimepy.files.FileRefusedError` for the first two), or at the
+            first bad line.
+    """
+    data = read_limited(path, MAX_SEQUENCE_BYTES)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(
+            f"not UTF-8 text (byte {exc.start} is {data[exc.start]:#04x})", Location(path)
+        ) from None
+    return parse_sequence(text, dictionary, path)
 
 
 class CmdSequencer(ActiveComponent):
@@ -85,7 +106,7 @@ class CmdSequencer(ActiveComponent):
 
     # ------------------------------------------------------------------ commands
     @command(opcode=0, kind="async")
-    def CS_RUN(self, fileName: String[240]) -> None:
+    async def CS_RUN(self, fileName: String[240]) -> None:
         """Check a sequence file and run it in the background."""
         if self._task_running:
             self.CS_SequenceBusy(fileName)
@@ -93,7 +114,7 @@ class CmdSequencer(ActiveComponent):
         if self.dictionary is None:
             raise CommandError(CmdResponse.EXECUTION_ERROR, "no deployment dictionary")
         try:
-            sequence = load_sequence(fileName, self.dictionary)
+            sequence = await self.clock.to_thread(read_sequence, fileName, self.dictionary)
         except InputError as exc:
             line = exc.location.line if exc.location is not None and exc.location.line else 0
             self.CS_FileInvalid(fileName, line, str(exc))

@@ -1,17 +1,19 @@
 """The telemetry store (F Prime's ``Svc.TlmChan``): the latest value of every channel, and history.
 
-On each ``Run`` tick it sends the channels updated since the last tick out of ``pktSend``.
+On each ``Run`` tick it sends the channels updated since the last tick out of ``pktSend``. Given a log
+folder, it appends every update to ``telemetry.jsonl`` there, written through line by line (as the
+event logger's ``events.jsonl``), so that a process killed with SIGKILL loses nothing it stored.
 """
 
 from __future__ import annotations
 
-import json
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
 from fprimepy import PassiveComponent, Sched, guarded_input, output, sync_input
+from fprimepy.components.svc.event_logger import LogFile
 from fprimepy.core.fw import Tlm, TlmRecord
 
 __all__ = ("TelemetryStore",)
@@ -32,12 +34,12 @@ class TelemetryStore(PassiveComponent):
         self._changed: dict[str, TlmRecord] = {}
         self._subscribers: list[Callable[[TlmRecord], None]] = []
         self.log_dir = Path(log_dir) if log_dir else None
-        self._file: IO[str] | None = None
+        self._file: LogFile | None = None
 
     def setup(self) -> None:
         if self.log_dir is not None:
             self.log_dir.mkdir(parents=True, exist_ok=True)
-            self._file = (self.log_dir / "telemetry.jsonl").open("a", encoding="utf-8")
+            self._file = LogFile(self.log_dir / "telemetry.jsonl")
 
     def subscribe(self, callback: Callable[[TlmRecord], None]) -> None:
         self._subscribers.append(callback)
@@ -53,9 +55,7 @@ class TelemetryStore(PassiveComponent):
         self._changed[name] = record
         if self._file is not None:
             value = getattr(record.value, "name", record.value)
-            self._file.write(
-                json.dumps({"time": float(record.time), "channel": name, "value": value}) + "\n"
-            )
+            self._file.write({"time": float(record.time), "channel": name, "value": value})
         for callback in self._subscribers:
             callback(record)
 

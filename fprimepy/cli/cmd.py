@@ -7,6 +7,9 @@ The dictionary comes from the server (a ``fprimepy run --serve``) unless ``--dic
 The exit status is the ``Fw.CmdResponse`` code (0 OK, 1 INVALID_OPCODE, 2 VALIDATION_ERROR,
 3 FORMAT_ERROR, 4 EXECUTION_ERROR, 5 BUSY); 124 if no response came within ``--timeout``. A bad
 command line (unknown command, arguments that do not fit) exits 2 before anything is sent.
+
+The response is this command's own, sent to this connection alone (:mod:`fprimepy.gds.cmdlink`):
+not another client's command with the same opcode, and whatever the event filters.
 """
 
 from __future__ import annotations

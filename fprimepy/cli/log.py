@@ -54,10 +54,10 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 def _when(value: object) -> str:
     """A logged time (the time tag's seconds) as the console shows it; a bad one as it is."""
     from fprimepy.gds.records import time_text
+    from fprimepy.gds.runlog import log_time
 
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return time_text(float(value))
-    return str(value)
+    t = log_time(value)
+    return time_text(t) if t is not None else str(value)[:40]
 
 
 def _show(args: argparse.Namespace) -> int:
@@ -66,11 +66,12 @@ def _show(args: argparse.Namespace) -> int:
 
     from rich.console import Console
     from rich.table import Table
+    from rich.text import Text
 
     from fprimepy.core.fw import Severity
     from fprimepy.errors import InputError, Location
     from fprimepy.gds.records import event_text
-    from fprimepy.gds.runlog import EventFilter, read_events, read_jsonl
+    from fprimepy.gds.runlog import Damage, EventFilter, log_time, read_events, read_jsonl
 
     folder = Path(args.folder)
     if not folder.is_dir():
@@ -90,25 +91,42 @@ def _show(args: argparse.Namespace) -> int:
             raise InputError(f"--severity: unknown severity {args.severity!r}{hint}")
     keep = EventFilter(set(args.component), severity, args.search)
     console = Console(highlight=False, soft_wrap=True)
-    events = [e for e in read_events(folder) if keep.accepts(e)]
+    damage = Damage()
+    events = [e for e in read_events(folder, damage) if keep.accepts(e)]
     for record in events:
         console.print(event_text(record))
     if args.commands:
-        for _, c in read_jsonl(folder / "commands.jsonl"):
-            shown = " ".join(str(a) for a in c.get("args", []))
+        path = folder / "commands.jsonl"
+        for number, c in read_jsonl(path, damage):
+            given = c.get("args", [])
+            if not isinstance(given, list):
+                damage.add(path, number, "bad command entry: 'args' is not a list")
+                continue
+            shown = " ".join(str(a) for a in given)
             console.print(
-                f"{_when(c.get('time', 0))} command {c.get('command')} {shown} "
-                f"-> {c.get('response')}"
+                Text(
+                    f"{_when(c.get('time', 0))} command {c.get('command')} {shown} "
+                    f"-> {c.get('response')}"
+                )
             )
     if args.telemetry:
+        path = folder / "telemetry.jsonl"
         latest: dict[str, dict[str, object]] = {}
-        for _, t in read_jsonl(folder / "telemetry.jsonl"):
-            latest[str(t.get("channel"))] = t
+        for number, t in read_jsonl(path, damage):
+            if not isinstance(t.get("channel"), str) or log_time(t.get("time")) is None:
+                damage.add(path, number, "bad telemetry entry: needs a channel and a time")
+                continue
+            latest[t["channel"]] = t
         table = Table("channel", "value", "time")
         for name in sorted(latest):
-            table.add_row(name, str(latest[name].get("value")), _when(latest[name].get("time", 0)))
+            table.add_row(
+                Text(name), Text(str(latest[name].get("value"))), _when(latest[name].get("time", 0))
+            )
         console.print(table)
     console.print(f"[dim]{len(events)} event(s) shown (filter: {keep.describe()})[/dim]")
+    summary = damage.summary()
+    if summary is not None:
+        console.print(Text(summary, style="yellow"))
     return 0
 
 
@@ -117,10 +135,17 @@ def _plot(args: argparse.Namespace) -> int:
 
     from fprimepy.errors import InputError, Location
     from fprimepy.gds.logplot import plot_channels
+    from fprimepy.gds.runlog import Damage
 
     folder = Path(args.folder)
     if not folder.is_dir():
         raise InputError("not a log folder", Location(str(folder)))
-    written = plot_channels(folder, list(args.channels), args.output, title=args.title)
+    damage = Damage()
+    written = plot_channels(
+        folder, list(args.channels), args.output, title=args.title, damage=damage
+    )
     print(f"wrote {written}")
+    summary = damage.summary()
+    if summary is not None:
+        print(summary)
     return 0

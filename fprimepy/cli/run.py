@@ -3,6 +3,10 @@
 A deployment whose robots are the built-in simulator's (``fprimepy generate --nodes``) gets its
 simulated world here, and the node that runs ``envManager`` plays the scenario's timeline (see
 :mod:`fprimepy.sim.live`).
+
+On Ctrl-C, SIGTERM or the end of ``--duration`` the deployment stops within :data:`STOP_WITHIN`
+seconds whatever is queued: a ground link stops taking commands at once, the queues drain for at
+most that long, and what is still queued then is dropped, with a line on stderr saying how much.
 """
 
 from __future__ import annotations
@@ -15,7 +19,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-__all__ = ("register",)
+__all__ = ("STOP_WITHIN", "register")
+
+STOP_WITHIN = 1.0
+"""Seconds the queues may take to drain when the deployment stops (then what is left is dropped)."""
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -98,7 +105,10 @@ def _run(args: argparse.Namespace) -> int:
             *(live.overrides.items() if live is not None else ()),
         ]:
             overrides[name] = {**overrides.get(name, {}), **values}
-        deployment = Deployment(topology, clock=clock, overrides=overrides, **on_node)
+        deployment = Deployment(
+            topology, clock=clock, overrides=overrides, drain_within=STOP_WITHIN, **on_node
+        )
+        stopped.append(deployment)
         for line in live.describe() if live is not None else ():
             console.print(f"[dim]{line}[/dim]")
         hint = start_hint(deployment)
@@ -133,9 +143,17 @@ def _run(args: argparse.Namespace) -> int:
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.remove_signal_handler(sig)
 
+    stopped: list[Deployment] = []
     try:
         asyncio.run(main())
     except* InputError as group:
         raise group.exceptions[0] from None
+    finally:
+        dropped = stopped[0].dropped_at_stop if stopped else 0
+        if dropped:
+            Console(stderr=True, highlight=False).print(
+                f"deployment {topology.name}: {dropped} queued messages dropped "
+                f"(still queued {STOP_WITHIN:g} s after stopping began)"
+            )
     console.print(f"[dim]deployment {topology.name} stopped cleanly[/dim]")
     return 0

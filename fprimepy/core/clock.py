@@ -12,17 +12,32 @@ F Prime's ``Svc.PosixTime`` gives; unlike a fresh ``time.time()`` for each tag t
 backwards when the system clock is stepped. A virtual clock's epoch is whatever it is given: 0 by
 default (time tags are then the seconds since the start, which keeps tests and simulations
 deterministic); ``fprimepy run --virtual-time`` gives it the wall-clock time at the start of the run.
+
+Blocking work (reading or writing a file) runs off the event loop with :meth:`Clock.to_thread`, so
+that it never stalls the other components. On a virtual clock time does not move while such work is
+in progress (neither :meth:`VirtualClock.advance` nor the autojump passes a deadline before it
+returns), so it takes no virtual time and a simulation stays deterministic however long the work
+takes on the machine. The work runs in a daemon thread of its own, so that a process asked to stop
+does not wait for it (``asyncio.run`` waits for the threads of the loop's default executor).
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
+import contextvars
 import heapq
 import itertools
+import threading
 import time
 from abc import ABC, abstractmethod
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
 
 __all__ = ("Clock", "RealClock", "VirtualClock", "settle")
+
+P = ParamSpec("P")
+R = TypeVar("R")
 
 
 class Clock(ABC):
@@ -47,6 +62,45 @@ class Clock(ABC):
 
     async def sleep(self, seconds: float) -> None:
         await self.sleep_until(self.now() + max(0.0, seconds))
+
+    async def to_thread(self, func: Callable[P, R], /, *args: P.args, **kwargs: P.kwargs) -> R:
+        """``func(*args, **kwargs)`` in a worker thread (as :func:`asyncio.to_thread`, but a daemon
+        thread of its own), so that the event loop and every other component keep running while it
+        blocks (file I/O). A virtual clock does not move until it returns (it takes no virtual
+        time). ``func`` must end by itself: a thread cannot be stopped (cancelling the awaiting
+        task only drops its result).
+        """
+        return await _in_thread(func, *args, **kwargs)
+
+
+async def _in_thread(func: Callable[P, R], /, *args: P.args, **kwargs: P.kwargs) -> R:
+    """:func:`asyncio.to_thread` in a daemon thread of its own: awaiting it can be cancelled, and
+    the process can end, while ``func`` still runs (its result is then dropped)."""
+    loop = asyncio.get_running_loop()
+    future: asyncio.Future[R] = loop.create_future()
+    context = contextvars.copy_context()
+
+    def settle_future(result: R | None, error: BaseException | None) -> None:
+        if future.done():
+            return
+        if error is not None:
+            future.set_exception(error)
+        else:
+            future.set_result(result)  # type: ignore[arg-type]  # R when there is no error
+
+    def run() -> None:
+        try:
+            result = context.run(func, *args, **kwargs)
+        except BaseException as exc:  # handed to the awaiting task
+            outcome: tuple[R | None, BaseException | None] = (None, exc)
+        else:
+            outcome = (result, None)
+        with contextlib.suppress(RuntimeError):  # the loop has closed: nobody waits any more
+            loop.call_soon_threadsafe(settle_future, *outcome)
+
+    name = getattr(func, "__qualname__", "work")
+    threading.Thread(target=run, name=f"fprimepy to_thread {name}", daemon=True).start()
+    return await future
 
 
 class RealClock(Clock):
@@ -105,6 +159,9 @@ class VirtualClock(Clock):
         self._seq = itertools.count()
         self.autojump = autojump
         self._added = asyncio.Event()
+        self._busy = 0  # calls of to_thread in progress: time waits for them
+        self._idle = asyncio.Event()
+        self._idle.set()
 
     @property
     def epoch(self) -> float:
@@ -132,6 +189,31 @@ class VirtualClock(Clock):
         self._added.set()
         await fut
 
+    async def to_thread(self, func: Callable[P, R], /, *args: P.args, **kwargs: P.kwargs) -> R:
+        """``func(*args, **kwargs)`` in a worker thread; time does not move until it returns."""
+        self._busy += 1
+        self._idle.clear()
+        try:
+            return await _in_thread(func, *args, **kwargs)
+        finally:
+            self._busy -= 1
+            if not self._busy:
+                self._idle.set()
+
+    @property
+    def busy(self) -> int:
+        """How many :meth:`to_thread` calls are in progress (time waits while there are any)."""
+        return self._busy
+
+    async def _settle(self) -> None:
+        """:func:`settle`, and wait for the work off the loop: every task is blocked on something
+        other than a thread."""
+        while True:
+            await settle()
+            if not self._busy:
+                return
+            await self._idle.wait()
+
     def _wake_due(self) -> bool:
         woke = False
         while self._sleepers and self._sleepers[0][0] <= self._now:
@@ -144,20 +226,21 @@ class VirtualClock(Clock):
     async def advance(self, seconds: float) -> None:
         """Move time forward by ``seconds``, waking each sleeper at its own deadline, in order.
 
-        Between deadlines the event loop runs until every task is blocked again, so that the
-        consequences of each wake-up happen before the next one.
+        Between deadlines the event loop runs until every task is blocked again (and every
+        :meth:`to_thread` call has returned), so that the consequences of each wake-up happen
+        before the next one.
         """
         target = self._now + seconds
-        await settle()
+        await self._settle()
         while True:
             self._drop_cancelled()
             if not self._sleepers or self._sleepers[0][0] > target:
                 break
             self._now = max(self._now, self._sleepers[0][0])
             self._wake_due()
-            await settle()
+            await self._settle()
         self._now = target
-        await settle()
+        await self._settle()
 
     async def run_autojump(self) -> None:
         """Jump to the next deadline whenever every other task is blocked; runs until cancelled.
@@ -166,7 +249,7 @@ class VirtualClock(Clock):
         a simulation runs as fast as the machine allows while keeping the order of events.
         """
         while True:
-            await settle()
+            await self._settle()
             deadline = self.next_deadline
             if deadline is None:
                 self._added.clear()

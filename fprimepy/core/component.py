@@ -34,7 +34,7 @@ from fprimepy.core.parameters import Parameter
 from fprimepy.core.ports import InputSpec, OutputPort, bind_output
 from fprimepy.core.queue import MessageQueue, QueueStatistics
 from fprimepy.core.telemetry import Channel
-from fprimepy.core.types import deserialize, serialize
+from fprimepy.core.types import deserialize, float_problem, serialize
 
 __all__ = ("ActiveComponent", "Component", "PassiveComponent", "QueuedComponent", "Runner")
 
@@ -312,7 +312,7 @@ class Component:
                     value, end = deserialize(param.spec.type, data)
                 except ValueError:
                     continue
-                if end == len(data):
+                if end == len(data) and float_problem(param.spec.type, value) is None:
                     param.value, param.valid = value, ParamValid.VALID
         self.parameters_loaded()
 
@@ -447,6 +447,11 @@ class Component:
 
     def _prm_set(self, name: str, value: Any) -> None:
         param = self.params[name]
+        problem = float_problem(param.spec.type, value)
+        if problem is not None:  # F Prime takes NaN and infinities; a parameter is a number here
+            raise CommandError(
+                CmdResponse.VALIDATION_ERROR, f"parameter {name}: {value!r} is {problem}"
+            )
         param.value, param.valid = value, ParamValid.VALID
         self.parameter_updated(name)
 

@@ -4,6 +4,12 @@ Each parameter gets the commands ``<NAME>_PRM_SET`` and ``<NAME>_PRM_SAVE``, num
 opcode sequence as F Prime does. At start the component loads every parameter through ``prmGetOut``
 (F Prime's ``loadParameters()``): a VALID answer is deserialized, anything else leaves the default
 with status DEFAULT.
+
+An F32 or F64 parameter holds a number: ``_PRM_SET`` answers VALIDATION_ERROR for NaN, an infinity
+or (F32) a value past its range, and such a stored value loads as the default. F Prime itself takes
+any IEEE bit pattern for an F32 parameter, NaN included; a NaN gain or set point is never meant,
+and it would pass every later comparison silently (``NaN > limit`` is false), so fprimepy refuses
+it where it comes in.
 """
 
 from __future__ import annotations

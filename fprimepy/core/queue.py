@@ -100,9 +100,11 @@ class MessageQueue:
             self._waiter = None
             waiter.set_result(None)
 
-    async def wait_space(self) -> None:
-        """Return when the queue is below capacity (``block`` senders wait on this)."""
-        while self.full:
+    async def wait_space(self, below: int | None = None) -> None:
+        """Return when the queue is below capacity (``block`` senders wait on this), or holds
+        fewer than ``below`` messages."""
+        limit = self.capacity if below is None else min(below, self.capacity)
+        while len(self._fifo) + len(self._heap) >= limit:
             if self._space is None:
                 self._space = asyncio.Event()
             self._space.clear()

@@ -13,6 +13,7 @@ subclass is an F Prime enum.
 from __future__ import annotations
 
 import enum
+import math
 import struct
 import sys
 from dataclasses import dataclass
@@ -34,6 +35,7 @@ __all__ = (
     "FwType",
     "String",
     "deserialize",
+    "float_problem",
     "fw_type_of",
     "module_path",
     "qualified_type_name",
@@ -153,6 +155,31 @@ def deserialize(annotation: Any, data: bytes, offset: int = 0) -> tuple[Any, int
     if isinstance(py, type) and issubclass(py, enum.IntEnum):
         value = py(value)
     return value, offset + struct.calcsize(t.fmt)
+
+
+#: the largest finite F32
+F32_MAX = 3.4028234663852886e38
+
+
+def float_problem(annotation: Any, value: Any) -> str | None:
+    """Why ``value`` is no number for the F32/F64 type ``annotation`` (``None`` when it is one, or
+    when the type is not a float): NaN and infinities, and an F32 past its range.
+
+    F Prime's F32/F64 carry any IEEE bit pattern, NaN included; fprimepy refuses them where a
+    number is meant (a parameter's value: its ``_PRM_SET`` answers VALIDATION_ERROR).
+    """
+    t = fw_type_of(annotation)
+    if t.name not in ("F32", "F64") or not isinstance(value, int | float):
+        return None
+    try:
+        number = float(value)
+    except OverflowError:
+        return f"{t.name} out of range"
+    if not math.isfinite(number):
+        return "not a finite number"
+    if t.name == "F32" and abs(number) > F32_MAX:
+        return "out of F32 range"
+    return None
 
 
 def module_path(cls: type) -> tuple[str, ...]:

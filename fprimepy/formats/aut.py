@@ -16,7 +16,7 @@ yet). The file carries no variable lists: which propositions are inputs is told 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from fprimepy.errors import InputError, Location
@@ -101,9 +101,26 @@ class _Block:
     successors: tuple[StateId, ...] | None = None
 
 
+# a line and its end, as str.splitlines() splits them
+_LINE = re.compile(
+    r"([^\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029]*)(?:\r\n|[\n\r\x0b\x0c\x1c-\x1e\x85\u2028\u2029])?"
+)
+
+
+def _lines(text: str) -> Iterator[str]:
+    """``text.splitlines()``, one line at a time (a thread reading a large file then never holds
+    the interpreter lock for long, and no list of every line is made)."""
+    at, end = 0, len(text)
+    while at < end:
+        line = _LINE.match(text, at)
+        assert line is not None
+        yield line.group(1)
+        at = line.end()
+
+
 def _blocks(text: str, file: str | None) -> list[_Block]:
     blocks: list[_Block] = []
-    for number, raw in enumerate(text.splitlines(), start=1):
+    for number, raw in enumerate(_lines(text), start=1):
         line = raw.strip()
         if not line:
             continue

@@ -14,7 +14,9 @@ operators (a JSON game's conjunct). :func:`to_infix` writes a formula that :func
 reads back as the same formula (``next`` is written on variables: ``next(a & b)`` as ``a' & b'``).
 
 Parsing (LALR) and building (a non-recursive transformer) are iterative, so deeply nested input
-does not reach Python's recursion limit. Errors name ``file:line:col``.
+does not reach Python's recursion limit; a formula nested deeper than
+:data:`~fprimepy.logic.formula.MAX_NESTING` (100) levels is then refused, so that nothing after the
+parser meets it. Errors name ``file:line:col``.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from lark.visitors import Transformer_NonRecursive
 from fprimepy.errors import InputError, Location
 from fprimepy.logic.formula import (
     FALSE,
+    MAX_NESTING,
     TRUE,
     And,
     Const,
@@ -44,6 +47,7 @@ from fprimepy.logic.formula import (
     Not,
     Or,
     Var,
+    nesting,
     render_infix,
 )
 
@@ -254,7 +258,19 @@ def _items(text: str, resolve: Resolver, locate: _Locate) -> tuple[_Item, ...]:
         if isinstance(exc.orig_exc, InputError):
             raise exc.orig_exc from None
         raise
-    return result.items if isinstance(result, _Conjuncts) else (result,)
+    items: tuple[_Item, ...] = result.items if isinstance(result, _Conjuncts) else (result,)
+    for item in items:
+        if isinstance(item, _Temporal | _Eventually):
+            depth, at = nesting(item.body), (item.line, item.column)
+        else:
+            depth, at = nesting(item), (1, 1)
+        if depth > MAX_NESTING:
+            raise locate(
+                f"the formula is nested {depth} levels deep: at most {MAX_NESTING} levels of "
+                "operators are allowed",
+                *at,
+            )
+    return items
 
 
 def parse_ltl(

@@ -24,6 +24,7 @@ from fprimepy.formats.infix import parse_infix, to_infix
 from fprimepy.logic.formula import conj
 from fprimepy.logic.game import PARTS, Conjunct, GR1Game, Origin
 from fprimepy.logic.game_checks import check_game
+from fprimepy.reading import read_text
 
 __all__ = ("game_to_json", "parse_game_json", "read_game_json", "write_game_json")
 
@@ -162,8 +163,4 @@ def read_game_json(path: str | os.PathLike[str]) -> GR1Game:
     Raises:
         InputError: if the file cannot be read or is malformed.
     """
-    try:
-        raw = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}", Location(str(path))) from exc
-    return parse_game_json(raw, str(path))
+    return parse_game_json(read_text(path, what="game"), str(path))

@@ -23,6 +23,7 @@ from fprimepy.formats.infix import parse_ltl
 from fprimepy.logic.formula import TRUE, Const, Formula, Next, Not, Var, render_infix
 from fprimepy.logic.game import Conjunct, GR1Game, Origin, Part
 from fprimepy.logic.game_checks import check_game
+from fprimepy.reading import read_text
 
 __all__ = (
     "game_to_ltl",
@@ -236,10 +237,7 @@ def parse_jtlv(
 
 
 def _read(path: str | os.PathLike[str]) -> str:
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}", Location(str(path))) from exc
+    return read_text(path, what="game")
 
 
 def read_jtlv(smv_path: str | os.PathLike[str], ltl_path: str | os.PathLike[str]) -> GR1Game:

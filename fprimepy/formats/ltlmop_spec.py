@@ -17,6 +17,7 @@ from pathlib import Path
 
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
+from fprimepy.reading import read_text
 
 __all__ = ("LtlmopSpec", "parse_spec_text", "read_spec_file", "spec_to_text", "write_spec_file")
 
@@ -94,13 +95,7 @@ def read_spec_file(path: str | os.PathLike[str]) -> LtlmopSpec:
         InputError: if the file is missing or a line is malformed.
     """
     file = Path(path)
-    try:
-        text = file.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise InputError(
-            f"cannot read the specification: {exc.strerror}", Location(str(file))
-        ) from None
-    return parse_spec_text(text, file)
+    return parse_spec_text(read_text(file, what="specification"), file)
 
 
 def parse_spec_text(text: str, path: str | os.PathLike[str]) -> LtlmopSpec:

@@ -9,6 +9,7 @@ from typing import Any
 import yaml
 
 from fprimepy.errors import InputError, Location
+from fprimepy.reading import YamlLoader, read_text
 
 __all__ = ("MANIFEST", "Manifest", "MissionEntry")
 
@@ -52,7 +53,7 @@ class Manifest:
         if not path.exists():
             return None
         try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+            data = yaml.load(read_text(path, what="manifest"), Loader=YamlLoader)
             missions = [MissionEntry(**m) for m in data.get("missions", [])]
             return Manifest(
                 missions,

@@ -7,9 +7,12 @@ Sections ``[INPUT] [OUTPUT] [ENV_INIT] [SYS_INIT] [ENV_TRANS] [SYS_TRANS] [ENV_L
 ``README``, ``examples/*.slugsin``). Lines of an init or safety section are conjoined; each
 liveness line is one ``[]<>`` conjunct.
 
-The reader builds ``&``/``|`` as binary ``And``/``Or`` and ``^ a b`` as ``!(a <-> b)``; the writer
-writes those back token for token, so reading what was written gives the same formulas. Both are
-iterative: a formula nested thousands deep is read and written without recursion.
+The reader builds ``^ a b`` as ``!(a <-> b)`` and a chain of ``&`` (or of ``|``) as one ``And``
+(``Or``): slugs writes ``a & b & c`` as ``& a & b c``, which is a conjunction of three, not three
+levels of nesting (a subformula that a ``$`` block shares stays one formula). The writer writes an
+``And`` of n as such a chain, so reading what was written gives the same formulas. Both are
+iterative: a formula nested thousands deep is read (and then refused: at most
+:data:`~fprimepy.logic.formula.MAX_NESTING` levels) and written without recursion.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
 from fprimepy.logic.formula import (
     FALSE,
+    MAX_NESTING,
     TRUE,
     And,
     Const,
@@ -33,9 +37,11 @@ from fprimepy.logic.formula import (
     Not,
     Or,
     Var,
+    nesting,
 )
 from fprimepy.logic.game import Conjunct, GR1Game, Origin, Part
 from fprimepy.logic.game_checks import check_game
+from fprimepy.reading import read_text
 
 __all__ = (
     "SECTIONS",
@@ -208,6 +214,76 @@ def _parse(line: _Line, variables: set[str]) -> Formula:
             value = _build(top.op, top.args)
 
 
+def _operands(f: Formula) -> tuple[Formula, ...]:
+    match f:
+        case Next(arg) | Not(arg):
+            return (arg,)
+        case And(args) | Or(args):
+            return args
+        case Implies(lhs, rhs) | Iff(lhs, rhs):
+            return (lhs, rhs)
+    return ()
+
+
+def _flatten(f: Formula) -> Formula:
+    """``f`` with every chain of binary ``And`` (``Or``) made one ``And`` (``Or``); iterative.
+
+    A subformula used more than once (a ``$`` block's) is rebuilt once and not merged into the
+    chains that use it, so sharing, and the size of the formula, are kept.
+    """
+    uses: dict[int, int] = {}
+    todo = [f]
+    while todo:
+        g = todo.pop()
+        uses[id(g)] = uses.get(id(g), 0) + 1
+        if uses[id(g)] == 1:
+            todo.extend(_operands(g))
+    done: dict[int, Formula] = {}
+    parts: dict[int, tuple[Formula, ...]] = {}
+    stack: list[Formula] = [f]
+    while stack:
+        g = stack[-1]
+        if id(g) in done:
+            stack.pop()
+            continue
+        operands = parts.get(id(g))
+        if operands is None:
+            operands = _operands(g)
+            if isinstance(g, And | Or):
+                chain: list[Formula] = []
+                pending = list(reversed(operands))
+                while pending:
+                    a = pending.pop()
+                    if type(a) is type(g) and uses[id(a)] == 1:
+                        pending.extend(reversed(_operands(a)))
+                    else:
+                        chain.append(a)
+                operands = tuple(chain)
+            parts[id(g)] = operands
+            missing = [a for a in operands if id(a) not in done]
+            if missing:
+                stack.extend(missing)
+                continue
+        stack.pop()
+        built = tuple(done[id(a)] for a in operands)
+        match g:
+            case And():
+                done[id(g)] = And(built)
+            case Or():
+                done[id(g)] = Or(built)
+            case Not():
+                done[id(g)] = Not(built[0])
+            case Next():
+                done[id(g)] = Next(built[0])
+            case Iff():
+                done[id(g)] = Iff(built[0], built[1])
+            case Implies():
+                done[id(g)] = Implies(built[0], built[1])
+            case _:
+                done[id(g)] = g
+    return done[id(f)]
+
+
 def _leaf(line: _Line, token: str, col: int, variables: set[str], stack: list[_Open]) -> Formula:
     if token == "1":
         return TRUE
@@ -273,9 +349,16 @@ def parse_slugsin(text: str, file: str = "<slugsin>") -> GR1Game:
             formula_lines.append((section, _Line(raw, file, number)))
     variables = set(names["INPUT"]) | set(names["OUTPUT"])
     for section, line in formula_lines:
-        formula = _parse(line, variables)
+        formula = _flatten(_parse(line, variables))
         if line.pos != len(line.tokens):
             raise line.error("extra text after the end of the formula")
+        depth = nesting(formula)
+        if depth > MAX_NESTING:
+            raise line.error(
+                f"the formula is nested {depth} levels deep: at most {MAX_NESTING} levels of "
+                "operators are allowed",
+                line.tokens[0][1] if line.tokens else 1,
+            )
         origin = Origin(kind="input", file=file, line=line.line, text=line.text.strip())
         parts[section].append(Conjunct(formula, origin))
     game = GR1Game(
@@ -299,8 +382,4 @@ def read_slugsin(path: str | os.PathLike[str]) -> GR1Game:
     Raises:
         InputError: if the file cannot be read or is malformed.
     """
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}", Location(str(path))) from exc
-    return parse_slugsin(text, str(path))
+    return parse_slugsin(read_text(path, what="game"), str(path))

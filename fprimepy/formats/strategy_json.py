@@ -13,12 +13,17 @@ region and successors, the initial states, the variable lists and the region enc
 
 A counterstrategy state also has ``"env_goal"`` (the ``i`` of LTLMoP's rank ``(i,j)``). ``region``
 is written for readers' convenience; the reader recomputes it from the bits.
+
+The reader parses a large file in pieces (:func:`loads_in_pieces`: no call into the C parser reads
+more than 64 K characters of structure), so that a thread reading a 50 MB strategy (the executor's
+``LOAD_STRATEGY``) does not hold the interpreter lock for seconds and stall the event loop.
 """
 
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+import re
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from fprimepy.errors import InputError, Location
@@ -26,7 +31,7 @@ from fprimepy.logic.automaton import Automaton, AutState, CounterAutState
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import StateId, VarName
 
-__all__ = ("FORMAT_NAME", "from_json", "to_json")
+__all__ = ("FORMAT_NAME", "from_json", "loads_in_pieces", "to_json")
 
 FORMAT_NAME = "fprimepy-automaton"
 _VERSION = 1
@@ -137,6 +142,103 @@ class _Reader:
         return AutState(sid, inputs, outputs, rank, tuple(succ))
 
 
+_WHITESPACE = re.compile(r"[ \t\n\r]*")
+_DECODER = json.JSONDecoder()
+_scanstring: Callable[[str, int], tuple[str, int]] = json.decoder.scanstring  # type: ignore[attr-defined]
+_FIRST_PIECE = 1 << 10
+_LARGEST_PIECE = 1 << 16
+
+
+def _piece(text: str, at: int) -> tuple[Any, int] | None:
+    """The JSON container at ``at`` and where it ends, parsed by the C decoder from a slice of at
+    most :data:`_LARGEST_PIECE` characters; ``None`` if it is larger, bad, or not a container (a
+    scalar cut by a slice could look whole)."""
+    if text[at : at + 1] not in ("{", "["):
+        return None
+    size = _FIRST_PIECE
+    while size <= _LARGEST_PIECE:
+        try:
+            value, end = _DECODER.raw_decode(text[at : at + size])
+        except (json.JSONDecodeError, RecursionError):
+            if at + size >= len(text):
+                return None
+            size *= 4
+            continue
+        return value, at + end
+    return None
+
+
+def loads_in_pieces(text: str) -> Any:
+    """``json.loads(text)`` (the same values, the same errors), in pieces for a large text.
+
+    Containers larger than a piece are walked here, iteratively (any depth); what fits in a piece
+    is parsed by the C decoder. So no call holds the interpreter lock for long (a long string or
+    number is the one exception), and other threads (the event loop) keep running.
+
+    Raises:
+        json.JSONDecodeError: where the text is not JSON.
+    """
+    if len(text) <= _LARGEST_PIECE:
+        return json.loads(text)
+
+    def value_at(at: int) -> tuple[Any, int, bool]:
+        """The value at ``at`` (an empty container to fill when it is large), its end (after the
+        opening bracket of a large container), and whether it is such a container."""
+        got = _piece(text, at)
+        if got is not None:
+            return got[0], got[1], False
+        opening = text[at : at + 1]
+        if opening == "{":
+            return {}, at + 1, True
+        if opening == "[":
+            return [], at + 1, True
+        value, end = _DECODER.raw_decode(text, at)  # a long scalar, or the error where it is
+        return value, end, False
+
+    def fail(message: str, at: int) -> json.JSONDecodeError:
+        return json.JSONDecodeError(message, text, at)
+
+    def skip(at: int) -> int:
+        found = _WHITESPACE.match(text, at)
+        assert found is not None
+        return found.end()
+
+    result, at, large = value_at(skip(0))
+    frames: list[list[Any]] = [[result, False]] if large else []  # [container, has an item]
+    while frames:
+        frame = frames[-1]
+        container, started = frame
+        at = skip(at)
+        closing = "}" if isinstance(container, dict) else "]"
+        if text.startswith(closing, at):
+            frames.pop()
+            at += 1
+            continue
+        if started:
+            if not text.startswith(",", at):
+                raise fail("Expecting ',' delimiter", at)
+            at = skip(at + 1)
+        frame[1] = True
+        if isinstance(container, dict):
+            if not text.startswith('"', at):
+                raise fail("Expecting property name enclosed in double quotes", at)
+            key, at = _scanstring(text, at + 1)
+            at = skip(at)
+            if not text.startswith(":", at):
+                raise fail("Expecting ':' delimiter", at)
+            value, at, large = value_at(skip(at + 1))
+            container[key] = value
+        else:
+            value, at, large = value_at(at)
+            container.append(value)
+        if large:
+            frames.append([value, False])
+    at = skip(at)
+    if at != len(text):
+        raise fail("Extra data", at)
+    return result
+
+
 def from_json(text: str, *, file: str | None = None) -> Automaton:
     """Read the JSON written by :func:`to_json`.
 
@@ -146,7 +248,7 @@ def from_json(text: str, *, file: str | None = None) -> Automaton:
     """
     reader = _Reader(file)
     try:
-        doc = json.loads(text)
+        doc = loads_in_pieces(text)
     except json.JSONDecodeError as exc:
         raise InputError(f"not JSON: {exc.msg}", Location(file, exc.lineno, exc.colno)) from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:

@@ -3,9 +3,14 @@ the ground link.
 
 Both kinds offer the same :class:`Ground` interface: the dictionary, event and telemetry
 subscriptions, ``await ground.command(name, values)`` returning the command's response, and the
-deployment's time. Over the link the response is read from the dispatcher's events, as F Prime's
-ground system does: ``OpCodeCompleted`` (OK), ``OpCodeError`` (its error code) or
-``InvalidCommand`` (INVALID_OPCODE), for the oldest outstanding command with that opcode.
+deployment's time. Over the link the command goes tagged and its response comes back as a packet
+for this connection alone, whatever another client sends or an event filter hides
+(:mod:`fprimepy.gds.cmdlink`); it follows the command's events on the connection, so they have
+been delivered when ``command`` returns. A server that does not offer tagged commands (it does not
+answer the Hello sent on connecting) gets plain command packets, and the response is read from
+the dispatcher's events as F Prime's ground system does: ``OpCodeCompleted`` (OK),
+``OpCodeError`` (its error code) or ``InvalidCommand`` (INVALID_OPCODE), for the oldest
+outstanding command with that opcode.
 
 A :class:`RemoteGround` made without a dictionary asks the server for it right after connecting
 (:mod:`fprimepy.gds.dictlink`), so ``--connect`` needs no dictionary file.
@@ -16,6 +21,7 @@ from __future__ import annotations
 import asyncio
 import collections
 import contextlib
+import itertools
 import random
 import time
 from collections import deque
@@ -23,6 +29,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
 from fprimepy.core.fw import CmdResponse, EventRecord, TlmRecord
+from fprimepy.gds import cmdlink
 from fprimepy.gds.codec import decode_event, decode_telemetry, encode_args
 from fprimepy.gds.dictionary import CommandDef, Dictionary
 from fprimepy.gds.dictlink import (
@@ -41,7 +48,10 @@ from fprimepy.gds.packets import (
     encode_command,
 )
 
-__all__ = ("Ground", "LocalGround", "RemoteGround", "ResponseTracker")
+__all__ = ("WELCOME_WAIT", "Ground", "LocalGround", "RemoteGround", "ResponseTracker")
+
+WELCOME_WAIT = 5.0
+"""Seconds (from connecting) a client waits for the server to offer tagged commands."""
 
 EventCallback = Callable[[EventRecord], None]
 TlmCallback = Callable[[TlmRecord], None]
@@ -76,6 +86,11 @@ class ResponseTracker:
 
     def __init__(self) -> None:
         self._waiting: dict[int, deque[asyncio.Future[CmdResponse]]] = {}
+
+    @property
+    def waiting(self) -> bool:
+        """Whether a command waits for its completion event."""
+        return any(self._waiting.values())
 
     def expect(self, opcode: int) -> asyncio.Future[CmdResponse]:
         future: asyncio.Future[CmdResponse] = asyncio.get_running_loop().create_future()
@@ -162,8 +177,14 @@ class RemoteGround:
         self._dictionary_ready: asyncio.Future[Dictionary] | None = None
         self.framing_name = framing
         self.tracker = ResponseTracker()
-        self._events: list[EventCallback] = [self.tracker.observe]
+        self._events: list[EventCallback] = []
         self._telemetry: list[TlmCallback] = []
+        # whether the server takes tagged commands: known once it welcomes us, or answers
+        # something it would have answered after the welcome (the dictionary)
+        self._welcome: asyncio.Future[bool] | None = None
+        self._welcome_by = 0.0
+        self._tags = itertools.count(1)
+        self._answers: dict[int, asyncio.Future[CmdResponse]] = {}
         self._stream: PacketStream | None = None
         self._reader_task: asyncio.Task[None] | None = None
         self.bad_packets = 0
@@ -199,7 +220,11 @@ class RemoteGround:
             ) from None
         self._stream = PacketStream(reader, writer, make_framing(self.framing_name, "ground"))
         self._stream.start()
-        self._reader_task = asyncio.get_running_loop().create_task(self._read())
+        loop = asyncio.get_running_loop()
+        self._welcome = loop.create_future()
+        self._welcome_by = loop.time() + WELCOME_WAIT
+        self._stream.send(cmdlink.encode_hello())  # before the dictionary request: answered first
+        self._reader_task = loop.create_task(self._read())
         if self._dictionary is None:
             try:
                 await self._fetch_dictionary(f"{host}:{port}", dictionary_within)
@@ -241,6 +266,7 @@ class RemoteGround:
                 self._downlink(packet)
         finally:
             self.closed.set()
+            self._settle_welcome(False)
             ready, receiver = self._dictionary_ready, self._receiver
             if ready is not None and receiver is not None and not ready.done():
                 ready.set_exception(
@@ -257,11 +283,34 @@ class RemoteGround:
             ready.set_exception(exc)
             return
         if dictionary is not None:
+            self._settle_welcome(False)  # a server that welcomes does so before this
             ready.set_result(dictionary)
+
+    def _settle_welcome(self, tagged: bool) -> None:
+        if self._welcome is not None and not self._welcome.done():
+            self._welcome.set_result(tagged)
+
+    def _receive_command_link(self, packet: bytes) -> None:
+        try:
+            decoded = cmdlink.decode(packet)
+        except cmdlink.CommandLinkError:
+            self.bad_packets += 1
+            return
+        if isinstance(decoded, cmdlink.Welcome):
+            self._settle_welcome(True)
+        elif isinstance(decoded, cmdlink.TaggedResponse):
+            future = self._answers.pop(decoded.tag, None)
+            if future is not None and not future.done():
+                future.set_result(decoded.response)
+        else:
+            self.bad_packets += 1
 
     def _downlink(self, packet: bytes) -> None:
         if is_dictionary_packet(packet):
             self._receive_dictionary(packet)
+            return
+        if cmdlink.is_command_link_packet(packet):
+            self._receive_command_link(packet)
             return
         if self._dictionary is None or self._holding:
             # nothing can be decoded before the dictionary, nor should it be before listeners
@@ -274,13 +323,22 @@ class RemoteGround:
 
     def _dispatch(self, packet: bytes) -> None:
         dictionary = self.dictionary
+        tracking = self.tracker.waiting
+        if not (self._events or self._telemetry or tracking):
+            return  # nobody listens (``fprimepy cmd`` with tagged commands): nothing to decode
         try:
             decoded = decode_packet(packet)
             if isinstance(decoded, EventPacket):
+                if not (self._events or tracking):
+                    return
                 record = decode_event(dictionary, decoded)
+                if tracking:
+                    self.tracker.observe(record)
                 for callback in self._events:
                     callback(record)
             elif isinstance(decoded, TelemetryPacket):
+                if not self._telemetry:
+                    return
                 for tlm in decode_telemetry(dictionary, decoded):
                     for tcb in self._telemetry:
                         tcb(tlm)
@@ -310,18 +368,47 @@ class RemoteGround:
     async def send_encoded(
         self, definition: CommandDef, args: bytes, *, within: float = 10.0
     ) -> CmdResponse:
-        """Send and wait for the dispatcher's verdict.
+        """Send and wait for the dispatcher's verdict (see the module for how it is matched).
 
         Raises:
-            TimeoutError: if no completion event arrives within ``within`` seconds.
+            TimeoutError: if no response arrives within ``within`` seconds.
         """
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + within
+        if self._stream is None:
+            raise ConnectionError("not connected")
+        if await self._tagged(deadline):
+            tag = next(self._tags) & 0xFFFFFFFF
+            answer: asyncio.Future[CmdResponse] = loop.create_future()
+            self._answers[tag] = answer
+            self._stream.send(cmdlink.encode_command(tag, definition.opcode, args))
+            try:
+                return await asyncio.wait_for(answer, max(0.0, deadline - loop.time()))
+            except TimeoutError:
+                self._answers.pop(tag, None)
+                raise TimeoutError(f"no response to {definition.name} within {within} s") from None
         future = self.tracker.expect(definition.opcode)
         self.send(definition, args)
         try:
-            return await asyncio.wait_for(asyncio.shield(future), within)
+            return await asyncio.wait_for(asyncio.shield(future), max(0.0, deadline - loop.time()))
         except TimeoutError:
             self.tracker.forget(definition.opcode, future)
             raise TimeoutError(f"no response to {definition.name} within {within} s") from None
+
+    async def _tagged(self, deadline: float) -> bool:
+        """Whether the server takes tagged commands (waiting for its welcome, at most until
+        :data:`WELCOME_WAIT` seconds after connecting or ``deadline``)."""
+        welcome = self._welcome
+        if welcome is None:
+            return False
+        if not welcome.done():
+            loop = asyncio.get_running_loop()
+            wait = min(self._welcome_by, deadline) - loop.time()
+            with contextlib.suppress(TimeoutError):
+                await asyncio.wait_for(asyncio.shield(welcome), max(0.0, wait))
+            if not welcome.done() and loop.time() >= self._welcome_by:
+                welcome.set_result(False)  # an older server: plain commands from now on
+        return welcome.done() and welcome.result()
 
     def now(self) -> float:
         return time.time()

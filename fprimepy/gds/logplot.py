@@ -10,35 +10,42 @@ drawn as lines; integers, bools (0/1) and enums (by name, in order of first appe
 from __future__ import annotations
 
 import difflib
+import sys
 from pathlib import Path
 from typing import Any
 
 from fprimepy.errors import InputError, Location
 from fprimepy.files import atomic_path
-from fprimepy.gds.runlog import read_jsonl
+from fprimepy.gds.runlog import Damage, log_time, read_jsonl
 
 __all__ = ("Series", "plot_channels", "read_series")
 
 Series = list[tuple[float, Any]]
+_LARGEST = int(sys.float_info.max)  # an integer beyond this is no float
 
 
-def read_series(folder: Path | str) -> dict[str, Series]:
+def read_series(folder: Path | str, damage: Damage | None = None) -> dict[str, Series]:
     """Every channel of a log folder's ``telemetry.jsonl``: ``(time, value)``, oldest first.
 
+    A damaged line (see :mod:`fprimepy.gds.runlog`), or an entry without a channel, a time tag or a
+    value, is skipped and counted in ``damage``.
+
     Raises:
-        InputError: for a folder without telemetry, or an entry without channel, time or value.
+        InputError: for a folder without telemetry.
     """
     path = Path(folder) / "telemetry.jsonl"
     if not path.exists():
         raise InputError("no telemetry.jsonl here", Location(str(folder)))
+    damage = damage if damage is not None else Damage()
     series: dict[str, Series] = {}
-    for number, entry in read_jsonl(path):
-        try:
-            name, t, value = str(entry["channel"]), float(entry["time"]), entry["value"]
-        except (KeyError, TypeError, ValueError) as exc:
-            raise InputError(
-                f"bad telemetry entry: {exc}", Location(str(path), number, 1)
-            ) from None
+    for number, entry in read_jsonl(path, damage):
+        name, t, value = entry.get("channel"), log_time(entry.get("time")), entry.get("value")
+        if not isinstance(name, str) or t is None or "value" not in entry:
+            damage.add(path, number, "bad telemetry entry: needs a channel, a time and a value")
+            continue
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > _LARGEST:
+            damage.add(path, number, "bad telemetry entry: a value too large to draw")
+            continue
         series.setdefault(name, []).append((t, value))
     for values in series.values():
         values.sort(key=lambda p: p[0])
@@ -68,10 +75,15 @@ def _numbers(values: list[Any]) -> tuple[list[float], list[str] | None]:
 
 
 def plot_channels(
-    folder: Path | str, channels: list[str], out: Path | str, *, title: str | None = None
+    folder: Path | str,
+    channels: list[str],
+    out: Path | str,
+    *,
+    title: str | None = None,
+    damage: Damage | None = None,
 ) -> Path:
     """Draw ``channels`` of the log in ``folder`` over time into the image ``out`` (PNG, SVG, PDF
-    by its suffix).
+    by its suffix); damaged lines of the log are skipped and counted in ``damage``.
 
     Raises:
         InputError: for an unknown channel (with the closest known name), or a log without
@@ -87,7 +99,7 @@ def plot_channels(
             f"-o: cannot write a .{fmt} picture; one of " + ", ".join(sorted(formats)),
             Location(str(target)),
         )
-    series = read_series(folder)
+    series = read_series(folder, damage)
     where = str(Path(folder) / "telemetry.jsonl")
     if not series:
         raise InputError("the log has no telemetry", Location(where))

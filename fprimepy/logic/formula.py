@@ -16,6 +16,7 @@ from typing import TypeAlias
 
 __all__ = (
     "FALSE",
+    "MAX_NESTING",
     "TRUE",
     "And",
     "Const",
@@ -29,9 +30,16 @@ __all__ = (
     "conj",
     "disj",
     "evaluate",
+    "nesting",
     "render_infix",
     "variables",
 )
+
+#: the deepest nesting of operators a formula a user writes may have: every front end refuses a
+#: deeper one (``file:line:col: ... nested more than 100 levels deep``), so that nothing after it,
+#: lowering, solving, checking, ever meets a formula deeper than it can handle (the compiler and
+#: the solver are tested at three times this depth)
+MAX_NESTING = 100
 
 
 @dataclass(frozen=True)
@@ -224,3 +232,35 @@ def render_infix(f: Formula, leaf: Leaf, is_atom: Callable[[Formula], bool]) -> 
         return go(g) if is_atom(g) else f"({go(g)})"
 
     return go(f)
+
+
+def _operands(f: Formula) -> tuple[Formula, ...]:
+    match f:
+        case Next(arg) | Not(arg):
+            return (arg,)
+        case And(args) | Or(args):
+            return args
+        case Implies(lhs, rhs) | Iff(lhs, rhs):
+            return (lhs, rhs)
+    return ()
+
+
+def nesting(f: Formula) -> int:
+    """How deep ``f`` nests its operators (a variable or a constant: 0; ``!a``: 1).
+
+    Iterative, and a subformula shared by several operands is measured once, so any formula
+    (nested thousands deep, or a memoised slugs DAG) is measured in time linear in its size.
+    """
+    depth: dict[int, int] = {}
+    todo: list[tuple[Formula, bool]] = [(f, False)]
+    while todo:
+        g, measured = todo.pop()
+        if id(g) in depth:
+            continue
+        operands = _operands(g)
+        if measured or not operands:
+            depth[id(g)] = 1 + max(depth[id(a)] for a in operands) if operands else 0
+            continue
+        todo.append((g, True))
+        todo.extend((a, False) for a in operands if id(a) not in depth)
+    return depth[id(f)]

@@ -30,6 +30,7 @@ from fprimepy.errors import InputError, Location
 from fprimepy.maps.adjacency import map_scale
 from fprimepy.maps.polygons import make_polygon
 from fprimepy.maps.types import Color, Decomposition, Region, RegionMap, Transition, unknown_name
+from fprimepy.reading import load_json, read_text
 
 __all__ = ("parse_regions", "read_regions", "regions_text")
 
@@ -72,7 +73,10 @@ def _sections(text: str) -> dict[str, list[_Line]]:
 
 def _absolute(position: XY, points: list[Any]) -> list[XY]:
     px, py = position
-    return [(float(x) + px, -(float(y) + py)) for x, y in points]
+    result = [(float(x) + px, -(float(y) + py)) for x, y in points]
+    if not all(math.isfinite(v) for point in result for v in point):
+        raise ValueError("a coordinate is not a finite number")
+    return result
 
 
 def _rect(position: XY, size: XY) -> list[XY]:
@@ -82,7 +86,13 @@ def _rect(position: XY, size: XY) -> list[XY]:
 
 def _json_regions(lines: list[_Line], file: str) -> list[_Raw]:
     text = "\n".join(line.text for line in lines)
-    data = json.loads(text)
+    try:
+        data = load_json(text)
+    except InputError as exc:  # its line is one of the section's
+        at = exc.location.line if exc.location is not None and exc.location.line else 1
+        line = lines[min(at, len(lines)) - 1]
+        message = exc.message.replace("not valid JSON", "Regions is not valid JSON")
+        raise InputError(message, Location(file, line.number), source_line=line.text) from None
     if not isinstance(data, list):
         raise InputError("Regions must be a JSON list", Location(file, lines[0].number))
     result = []
@@ -100,7 +110,7 @@ def _json_regions(lines: list[_Line], file: str) -> list[_Raw]:
                 shell = _absolute(position, item["points"])
                 holes = [_absolute(position, hole) for hole in item.get("holeList", [])]
             red, green, blue = (int(c) for c in item.get("color", (160, 160, 160)))
-        except (KeyError, TypeError, ValueError, IndexError) as exc:
+        except (KeyError, TypeError, ValueError, IndexError, OverflowError) as exc:
             raise InputError(
                 f"bad region entry in Regions: {exc!r}", Location(file, lines[0].number)
             ) from None
@@ -158,17 +168,13 @@ def parse_regions(text: str, file: str) -> RegionMap:
     sections = _sections(text)
     lines = sections.get("Regions", [])
     if not lines:
-        raise InputError("no Regions section", Location(file))
+        # where the section is missing: at the end of the file
+        raise InputError(
+            "no Regions section (a 'Regions:' line and the regions after it)",
+            Location(file, max(1, len(text.splitlines()))),
+        )
     if lines[0].text.lstrip().startswith("["):
-        try:
-            raws = _json_regions(lines, file)
-        except json.JSONDecodeError as exc:
-            line = lines[min(exc.lineno, len(lines)) - 1]
-            raise InputError(
-                f"Regions is not valid JSON: {exc.msg}",
-                Location(file, line.number),
-                source_line=line.text,
-            ) from None
+        raws = _json_regions(lines, file)
     else:
         raws = _legacy_regions(lines, file)
     names = [raw.name for raw in raws]
@@ -207,7 +213,7 @@ def parse_regions(text: str, file: str) -> RegionMap:
 
 def read_regions(path: Path) -> RegionMap:
     """The map in the LTLMoP ``.regions`` file at ``path``."""
-    return parse_regions(path.read_text(encoding="utf-8", errors="replace"), str(path))
+    return parse_regions(read_text(path, what="map"), str(path))
 
 
 # --------------------------------------------------------------------------- writing

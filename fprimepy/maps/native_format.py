@@ -20,7 +20,7 @@ boundary, ``obstacle`` and ``color`` are optional properties.
 from __future__ import annotations
 
 import difflib
-import json
+import math
 import re
 from pathlib import Path
 from typing import Any
@@ -30,6 +30,7 @@ import yaml
 from fprimepy.errors import InputError, Location
 from fprimepy.maps.polygons import make_polygon
 from fprimepy.maps.types import Color, Region, RegionMap
+from fprimepy.reading import YamlLoader, load_json, read_text, yaml_error
 
 __all__ = ("parse_geojson", "parse_yaml", "read_geojson", "read_yaml")
 
@@ -56,15 +57,14 @@ class _Yaml:
     def __init__(self, text: str, file: str) -> None:
         self.file = file
         self.lines = text.splitlines()
-        self.loader = yaml.SafeLoader(text)
+        self.text = text
+        self.loader = YamlLoader(text)
 
     def root(self) -> yaml.Node:
         try:
             node = self.loader.get_single_node()
-        except yaml.MarkedYAMLError as exc:
-            mark = exc.problem_mark
-            line = mark.line + 1 if mark is not None else None
-            raise InputError(f"not valid YAML: {exc.problem}", Location(self.file, line)) from None
+        except yaml.YAMLError as exc:
+            raise yaml_error(exc, self.file, self.text) from None
         if node is None:
             raise InputError("empty map file", Location(self.file, 1))
         return node
@@ -83,7 +83,7 @@ class _Yaml:
             raise self.error(f"{what} must be a mapping", node)
         result: dict[str, yaml.Node] = {}
         for key, value in node.value:
-            name = str(self.loader.construct_object(key))
+            name = str(self.scalar(key, f"a key of {what}"))
             if name not in keys:
                 close = difflib.get_close_matches(name, keys, n=1)
                 hint = f" (did you mean '{close[0]}'?)" if close else ""
@@ -99,15 +99,18 @@ class _Yaml:
     def scalar(self, node: yaml.Node, what: str) -> Any:
         if not isinstance(node, yaml.ScalarNode):
             raise self.error(f"{what} must be a single value", node)
-        return self.loader.construct_object(node)
+        try:
+            return self.loader.construct_object(node)
+        except yaml.YAMLError as exc:
+            raise yaml_error(exc, self.file, self.text) from None
 
     def points(self, node: yaml.Node, what: str) -> list[XY]:
         result = []
         for item in self.sequence(node, what):
             pair = self.sequence(item, f"a point of {what}")
             values = [self.scalar(v, f"a coordinate of {what}") for v in pair]
-            if len(values) != 2 or not all(_is_number(v) for v in values):
-                raise self.error(f"a point of {what} must be [x, y] numbers", item)
+            if len(values) != 2 or not all(_is_finite(v) for v in values):
+                raise self.error(f"a point of {what} must be [x, y] finite numbers", item)
             result.append((float(values[0]), float(values[1])))
         return result
 
@@ -118,8 +121,14 @@ class _Yaml:
         return _parse_color(values, lambda m: self.error(m, node))
 
 
-def _is_number(value: object) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
+def _is_finite(value: object) -> bool:
+    """A number that is a coordinate: finite, and not too large for a float."""
+    if not isinstance(value, int | float) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
 
 
 def _parse_color(value: object, fail: Any) -> Color:
@@ -206,34 +215,43 @@ def parse_yaml(text: str, file: str) -> RegionMap:
     return RegionMap(tuple(regions), boundary, source=file, units=units)
 
 
+def _finite_ring(ring: Any) -> list[XY]:
+    points = [(float(x), float(y)) for x, y, *_ in ring]
+    if not all(math.isfinite(v) for point in points for v in point):
+        raise ValueError("a coordinate is not a finite number")
+    return points
+
+
 def parse_geojson(text: str, file: str) -> RegionMap:
     """The map in the text of a GeoJSON FeatureCollection of named Polygons."""
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(
-            f"not valid JSON: {exc.msg}", Location(file, exc.lineno, exc.colno)
-        ) from None
+    data = load_json(text, file)
     if not isinstance(data, dict) or data.get("type") != "FeatureCollection":
         raise InputError("a GeoJSON map must be a FeatureCollection", Location(file, 1))
+    features = data.get("features", [])
+    if not isinstance(features, list):
+        raise InputError("'features' of a GeoJSON map must be a list", Location(file, 1))
     lines = text.splitlines()
     boundary: Region | None = None
     regions: list[Region] = []
-    for index, feature in enumerate(data.get("features", [])):
+    for index, feature in enumerate(features):
+        if not isinstance(feature, dict):
+            raise InputError(f"feature {index + 1} must be an object", Location(file, 1))
         properties = feature.get("properties") or {}
         geometry = feature.get("geometry") or {}
-        name = properties.get("name")
+        name = properties.get("name") if isinstance(properties, dict) else None
         where = f"feature {index + 1}" if name is None else f"feature '{name}'"
         number = next((i for i, t in enumerate(lines, 1) if f'"{name}"' in t), None)
         location = Location(file, number)
         if not isinstance(name, str) or not name:
             raise InputError(f"{where} has no 'name' property", location)
-        if geometry.get("type") != "Polygon":
-            raise InputError(f"{where} must be a Polygon, not {geometry.get('type')}", location)
+        assert isinstance(properties, dict)
+        kind = geometry.get("type") if isinstance(geometry, dict) else None
+        if kind != "Polygon" or not isinstance(geometry, dict):
+            raise InputError(f"{where} must be a Polygon, not {kind}", location)
         rings = geometry.get("coordinates") or []
         try:
-            shell, *holes = [[(float(x), float(y)) for x, y, *_ in ring] for ring in rings]
-        except (TypeError, ValueError):
+            shell, *holes = [_finite_ring(ring) for ring in rings]
+        except (TypeError, ValueError, OverflowError):
             raise InputError(f"{where} has malformed coordinates", location) from None
         polygon = make_polygon(name, shell, holes, location=location)
         color = _parse_color(
@@ -248,13 +266,13 @@ def parse_geojson(text: str, file: str) -> RegionMap:
         else:
             regions.append(region)
     if boundary is None:
-        raise InputError("map has no boundary region", Location(file))
+        raise InputError("map has no boundary region", Location(file, 1))
     return RegionMap(tuple(regions), boundary, source=file, units=str(data.get("units", "m")))
 
 
 def read_yaml(path: Path) -> RegionMap:
-    return parse_yaml(path.read_text(encoding="utf-8"), str(path))
+    return parse_yaml(read_text(path, what="map"), str(path))
 
 
 def read_geojson(path: Path) -> RegionMap:
-    return parse_geojson(path.read_text(encoding="utf-8"), str(path))
+    return parse_geojson(read_text(path, what="map"), str(path))

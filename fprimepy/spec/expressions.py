@@ -9,9 +9,10 @@ read the next state, past-tense phrases and bare formulas the current one (``ltl
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable
+import itertools
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 from fprimepy.errors import InputError, Location
 from fprimepy.logic.formula import (
@@ -144,10 +145,40 @@ class ExpressionLowering:
     def _names(
         self, e: ast.Expr | ast.Requirement
     ) -> list[tuple[ast.Name | ast.Near | ast.Between, Kind]]:
-        """The propositions of ``e`` in order, with whether each is a sensor or a robot one."""
+        """The propositions of ``e`` in order, with whether each is a sensor or a robot one.
+
+        A group stands for its members, which may be groups: the expansion is iterative, reads
+        each group once (a later use adds no new name) and refuses groups that contain each other
+        (``Group g1 is g2``, ``Group g2 is g1``), naming the cycle.
+        """
         result: list[tuple[ast.Name | ast.Near | ast.Between, Kind]] = []
-        for node in walk(e):
-            if isinstance(node, ast.Near | ast.Between):
+        active: list[str] = []  # the groups being expanded, outermost first
+        done: set[str] = set()
+        stack: list[tuple[Iterator[Any], str | None]] = [(walk(e), None)]
+
+        def enter(group: str, node: ast.Name | ast.Quantified) -> None:
+            if group in active:
+                cycle = " -> ".join([*active[active.index(group) :], group])
+                pos = node.group_pos or node.pos if isinstance(node, ast.Quantified) else node.pos
+                raise InputError(
+                    f"group {group!r} contains itself: {cycle}",
+                    Location(self.file, pos.line, pos.column),
+                )
+            if group in done:
+                return
+            active.append(group)
+            members = self.groups.groups[group]
+            stack.append((itertools.chain.from_iterable(walk(m) for m in members), group))
+
+        while stack:
+            nodes, group = stack[-1]
+            node = next(nodes, None)
+            if node is None:
+                stack.pop()
+                if group is not None:
+                    active.pop()
+                    done.add(group)
+            elif isinstance(node, ast.Near | ast.Between):
                 result.append((node, "robot"))
             elif isinstance(node, ast.Name):
                 kind = self.kind_of(node.name)
@@ -156,12 +187,9 @@ class ExpressionLowering:
                 elif kind in ("robot", "region"):
                     result.append((node, "robot"))
                 elif kind == "group":
-                    members = self.groups.groups[node.name]
-                    for m in members:
-                        result.extend(self._names(m))
-            elif isinstance(node, ast.Quantified):
-                for m in self.groups.groups.get(node.group, ()):
-                    result.extend(self._names(m))
+                    enter(node.name, node)
+            elif isinstance(node, ast.Quantified) and node.group in self.groups.groups:
+                enter(node.group, node)
         return result
 
     def _name(self, node: ast.Name, prime: Prime, region_context: bool = False) -> Formula:

@@ -130,9 +130,38 @@ def _requirement_of(sentence: ast.Sentence) -> Any:
     return None
 
 
+#: the most sentences one sentence may stand for (its quantifiers multiply: ``all G`` three
+#: times over a group of 20 regions is 8000 sentences)
+MAX_EXPANSION = 10_000
+
+
 def _expand_one(
     sentence: ast.Sentence, table: GroupTable, file: str | None, source: str
 ) -> list[ast.Sentence]:
+    """The sentences without quantifiers that ``sentence`` stands for, in order; iterative."""
+    result: list[ast.Sentence] = []
+    todo = [sentence]
+    while todo:
+        current = todo.pop()
+        copies = _expand_step(current, table, file, source)
+        if copies is None:
+            result.append(current)
+        else:
+            todo.extend(reversed(copies))
+        if len(result) + len(todo) > MAX_EXPANSION:
+            raise InputError(
+                f"this sentence stands for more than {MAX_EXPANSION} sentences (each, all and "
+                "any multiply them): split it",
+                Location(file, sentence.pos.line, sentence.pos.column),
+                source_line=source,
+            )
+    return result
+
+
+def _expand_step(
+    sentence: ast.Sentence, table: GroupTable, file: str | None, source: str
+) -> list[ast.Sentence] | None:
+    """One quantifier of ``sentence`` expanded (the copies), or ``None`` when none is left."""
     nodes = list(walk(sentence))
     quantifiers = [n for n in nodes if isinstance(n, ast.Quantified)]
     corresponding = [n for n in nodes if isinstance(n, ast.Corresponding)]
@@ -157,7 +186,7 @@ def _expand_one(
                 return None
 
             copies.append(_replace(sentence, fn))
-        return [s for c in copies for s in _expand_one(c, table, file, source)]
+        return copies
     if corresponding:
         c = corresponding[0]
         raise InputError(
@@ -172,7 +201,7 @@ def _expand_one(
             members = table.members(q.group, q.group_pos or q.pos, file, source)
             if q.quantifier == "all":
                 copies = [_replace(sentence, _swap(q, m)) for m in members]
-                return [s for c in copies for s in _expand_one(c, table, file, source)]
+                return copies
             if isinstance(requirement, ast.Safety):
                 raise InputError(
                     f"'any {q.group}' cannot be used in a safety requirement "
@@ -182,7 +211,7 @@ def _expand_one(
                 )
     for q in quantifiers:
         table.members(q.group, q.group_pos or q.pos, file, source)
-    return [sentence]
+    return None
 
 
 def expand_sentences(

@@ -4,6 +4,10 @@ The grammar is ``structured_english.lark`` (package data). Each non-empty line t
 comment is one sentence, parsed on its own so that an error names its line; columns are those of
 the original line. Syntax errors become :class:`~fprimepy.errors.InputError` with
 ``file:line:col`` and a caret.
+
+A sentence may nest its operators (``not``, ``and``, ``or``, ``implies``, ``iff``) and its
+parentheses at most :data:`~fprimepy.logic.formula.MAX_NESTING` (100) levels deep: a deeper one is
+refused at the column where it passes the limit, before anything recursive sees it.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import lark
 from lark import Token, Transformer, v_args
 
 from fprimepy.errors import InputError, Location
+from fprimepy.logic.formula import MAX_NESTING
 from fprimepy.spec import ast
 
 __all__ = (
@@ -349,7 +354,47 @@ def parse_sentence(text: str, line: int = 1, file: str | None = None) -> ast.Sen
         raise InputError(exc.message + hint, exc.location, source_line=exc.source_line) from None
 
 
+#: the parse tree nodes that nest a formula one level deeper
+_OPERATORS = frozenset({"negation", "and_expr", "or_expr", "implies_expr", "iff_expr"})
+
+
+def _too_deep(col: int, line: int, file: str | None, text: str, what: str) -> InputError:
+    return InputError(
+        f"{what} nested more than {MAX_NESTING} levels deep",
+        Location(file, line, col),
+        source_line=text,
+    )
+
+
+def _check_parentheses(text: str, line: int, file: str | None) -> None:
+    """Refuse parentheses nested past the limit (before parsing: Earley is slow on them)."""
+    depth = 0
+    for index, char in enumerate(text):
+        if char == "(":
+            depth += 1
+            if depth > MAX_NESTING:
+                raise _too_deep(index + 1, line, file, text, "parentheses")
+        elif char == ")":
+            depth -= 1
+        elif char == "#":
+            return
+
+
+def _check_nesting(tree: lark.Tree[Token], line: int, file: str | None, text: str) -> None:
+    """Refuse operators nested past the limit; iterative, so any depth is measured."""
+    todo: list[tuple[lark.Tree[Token], int]] = [(tree, 0)]
+    while todo:
+        node, depth = todo.pop()
+        if node.data in _OPERATORS:
+            depth += 1
+            if depth > MAX_NESTING:
+                column = getattr(node.meta, "column", 1)
+                raise _too_deep(column, line, file, text, "operators (not, and, or, implies, iff)")
+        todo.extend((child, depth) for child in node.children if isinstance(child, lark.Tree))
+
+
 def _parse(text: str, line: int, file: str | None) -> ast.Sentence:
+    _check_parentheses(text, line, file)
     try:
         tree = _parser().parse(text)
     except lark.exceptions.UnexpectedCharacters as exc:
@@ -378,6 +423,7 @@ def _parse(text: str, line: int, file: str | None) -> ast.Sentence:
             Location(file, line, token.column),
             source_line=text,
         ) from None
+    _check_nesting(tree, line, file, text)
     result: ast.Sentence = _ToAst(line).transform(tree)
     return result
 

@@ -12,6 +12,7 @@ from typing import Any
 import yaml
 
 from fprimepy.errors import InputError, Location
+from fprimepy.reading import YamlLoader, read_text, yaml_error
 from fprimepy.spec.project import (
     ACTION_KINDS,
     GR1_KEYS,
@@ -25,6 +26,8 @@ from fprimepy.spec.project import (
 )
 
 __all__ = ("read_project_yaml",)
+
+_STR_TAG = "tag:yaml.org,2002:str"
 
 
 def _line_of(node: yaml.Node | None, key: str) -> tuple[int, int] | None:
@@ -53,31 +56,33 @@ class _Yaml:
     def __init__(self, path: Path) -> None:
         self.path = path
         self.file = str(path)
-        try:
-            self.raw = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise InputError(
-                f"cannot read the project: {exc.strerror}", Location(self.file)
-            ) from None
+        self.raw = read_text(path, what="project")
         self.lines = self.raw.splitlines()
+        loader = YamlLoader(self.raw)
         try:
-            self.node = yaml.compose(self.raw)
-            data = yaml.safe_load(self.raw)
+            self.node = loader.get_single_node()
+            data = loader.construct_document(self.node) if self.node is not None else None
         except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            line = mark.line + 1 if mark is not None else None
-            col = mark.column + 1 if mark is not None else None
-            problem = getattr(exc, "problem", None) or str(exc)
-            raise InputError(
-                f"not valid YAML: {problem}",
-                Location(self.file, line, col),
-                source_line=self.lines[line - 1] if line and line <= len(self.lines) else None,
-            ) from None
+            raise yaml_error(exc, self.file, self.raw) from None
+        finally:
+            loader.dispose()
         if not isinstance(data, dict):
             raise InputError(
                 "a project file is a YAML mapping (key: value)", Location(self.file, 1, 1)
             )
+        for key_node, _ in self.node.value if isinstance(self.node, yaml.MappingNode) else ():
+            if not isinstance(key_node, yaml.ScalarNode) or key_node.tag != _STR_TAG:
+                raise InputError(
+                    "a key of a project file is a name",
+                    Location(
+                        self.file, key_node.start_mark.line + 1, key_node.start_mark.column + 1
+                    ),
+                    source_line=self._line(key_node.start_mark.line + 1),
+                )
         self.data: dict[str, Any] = data
+
+    def _line(self, line: int | None) -> str | None:
+        return self.lines[line - 1] if line and line <= len(self.lines) else None
 
     def error(self, message: str, key: str) -> InputError:
         where = _line_of(self.node, key)
@@ -131,7 +136,7 @@ def _options(doc: _Yaml, default_parser: ParserKind) -> Options:
         raise doc.error("'options' is a mapping", "options")
     unknown = set(raw) - OPTION_KEYS
     if unknown:
-        raise doc.error(f"unknown option {sorted(unknown)[0]!r}", "options")
+        raise doc.error(f"unknown option {sorted(unknown, key=str)[0]!r}", "options")
     options = Options(parser=default_parser)
     if "use_region_bit_encoding" in raw:
         options = replace(
@@ -167,12 +172,9 @@ def _specification(doc: _Yaml) -> tuple[SourceText, Path | None]:
     if "\n" not in value.strip() and isinstance(node, yaml.ScalarNode) and node.style is None:
         spec_path = doc.path.parent / value.strip()
         if spec_path.suffix in (".txt", ".ltl", ".se") or spec_path.is_file():
-            try:
-                text = spec_path.read_text(encoding="utf-8")
-            except OSError:
-                raise doc.error(
-                    f"no such specification file {value.strip()!r}", "specification"
-                ) from None
+            if not spec_path.is_file():
+                raise doc.error(f"no such specification file {value.strip()!r}", "specification")
+            text = read_text(spec_path, what="specification")
             return SourceText.of(text, str(spec_path)), spec_path
     assert isinstance(node, yaml.ScalarNode)
     if node.style in ("|", ">"):

@@ -10,6 +10,7 @@ from __future__ import annotations
 import difflib
 import importlib
 import itertools
+import re
 import sys
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -26,6 +27,11 @@ from fprimepy.topology.schema import ConnectionSpec, TopologySpec, load_topology
 from fprimepy.topology.yamlsource import location_of
 
 __all__ = ("Connection", "Topology", "load_topology")
+
+#: the largest id (of a command opcode, an event, a channel, a parameter): F Prime's ids are U32
+MAX_ID = 0xFFFF_FFFF
+#: a component class as a topology names it: ``package.module.Class``
+_DOTTED = re.compile(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)+")
 
 
 @dataclass(frozen=True)
@@ -56,6 +62,8 @@ class Topology:
     classes: dict[str, type[Component]]
     connections: list[Connection]
     graph: nx.MultiDiGraph = field(repr=False)
+    #: the file's data as read (line numbers for errors), when it came from a file
+    raw: Any = field(default=None, repr=False, compare=False)
 
     @property
     def name(self) -> str:
@@ -67,6 +75,15 @@ class Topology:
 
     def model(self, instance: str) -> ComponentModel:
         return self.classes[instance].__fprimepy_model__
+
+    def _where(self, instance: str) -> Location:
+        """Where the file declares ``instance`` (its ``init``, if it has one)."""
+        path: tuple[str, ...] = ("instances", instance, "init")
+        return (
+            location_of(self.source, self.raw, path)
+            if self.raw is not None
+            else Location(self.source)
+        )
 
     def instantiate(
         self, overrides: dict[str, dict[str, Any]] | None = None
@@ -85,10 +102,10 @@ class Topology:
                 )
             except TypeError as exc:
                 raise InputError(
-                    f"instance {name}: bad init arguments: {exc}", Location(self.source)
+                    f"instance {name}: bad init arguments: {exc}", self._where(name)
                 ) from None
             except ValueError as exc:
-                raise InputError(f"instance {name}: {exc}", Location(self.source)) from None
+                raise InputError(f"instance {name}: {exc}", self._where(name)) from None
         return instances
 
     def __rich_console__(self, console: Any, options: Any) -> Any:
@@ -161,7 +178,7 @@ def load_topology(path: Path | str) -> Topology:
     _check_special_ports(spec, models, connections, raw)
     graph = _graph(spec, models, connections)
     _check_sync_cycles(graph, models, source)
-    return Topology(spec, classes, connections, graph)
+    return Topology(spec, classes, connections, graph, raw)
 
 
 def _forget_modules_of_other_folders(folder: Path, packages: set[str]) -> None:
@@ -187,9 +204,10 @@ def _suggest(name: str, known: Iterable[str]) -> str:
 def _resolve(instance: str, dotted: str, source: str, raw: Any) -> type[Component]:
     where = location_of(source, raw, ("instances", instance, "class"))
     module_name, _, attr = dotted.rpartition(".")
-    if not module_name:
+    if not module_name or not _DOTTED.fullmatch(dotted):
         raise InputError(
-            f"instance {instance}: class {dotted!r} must be a dotted path (module.Class)", where
+            f"instance {instance}: class {dotted!r} must be a dotted path of names (module.Class)",
+            where,
         )
     try:
         module = importlib.import_module(module_name)
@@ -218,6 +236,13 @@ def _check_id_ranges(spec: TopologySpec, models: dict[str, ComponentModel], raw:
         (ispec.base_id, ispec.base_id + models[name].id_span, name)
         for name, ispec in spec.instances.items()
     )
+    for lo, hi, name in spans:
+        if hi - 1 > MAX_ID:
+            raise InputError(
+                f"instance {name}: ids {lo:#x}..{hi - 1:#x} do not fit in F Prime's U32 ids "
+                f"(at most {MAX_ID:#x})",
+                location_of(spec.source, raw, ("instances", name, "base_id")),
+            )
     for (lo1, hi1, a), (lo2, hi2, b) in itertools.pairwise(spans):
         if lo2 < hi1:
             raise InputError(

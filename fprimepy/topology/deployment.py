@@ -8,12 +8,19 @@ every task a component spawns runs in it, so nothing is orphaned and an exceptio
         response = await dep.command("cmdDisp.CMD_NO_OP")
         await dep.clock.sleep(3.0)
     # here every component has stopped, queues drained, shutdown hooks run
+
+Stopping drains every queue; ``drain_within`` bounds that (in wall-clock seconds, whatever the
+deployment's clock): what is still queued then is dropped and counted in
+:attr:`Deployment.dropped_at_stop`, so a deployment asked to stop under load (``fprimepy run``
+on SIGTERM) ends promptly instead of working through its backlog. :meth:`Deployment.on_stopping`
+callbacks run first, so sources outside the components (a ground link) stop feeding the queues.
 """
 
 from __future__ import annotations
 
 import asyncio
 import dataclasses
+import time
 from collections import deque
 from collections.abc import AsyncIterator, Callable, Collection, Coroutine
 from contextlib import asynccontextmanager
@@ -62,11 +69,13 @@ class Deployment:
         overrides: dict[str, dict[str, Any]] | None = None,
         instances: Collection[str] | None = None,
         connector: Callable[[Deployment], None] | None = None,
+        drain_within: float | None = None,
     ) -> None:
         """``instances``: instantiate only these (default: all); connections between two of them are
         made, the others are left to ``connector``, which is called once the local connections are
         made and before any component is attached or set up (it may add instances and connect
-        ports, e.g. to transport proxies)."""
+        ports, e.g. to transport proxies). ``drain_within``: at most this many wall-clock seconds
+        for the queues to drain when stopping (``None``: until they are empty)."""
         self.topology = topology
         if clock is None:
             clock = VirtualClock(autojump=True) if topology.spec.clock == "virtual" else RealClock()
@@ -85,6 +94,10 @@ class Deployment:
         self._tasks: set[asyncio.Task[None]] = set()
         self._active: dict[str, asyncio.Task[None]] = {}
         self._stop = asyncio.Event()
+        self._stopping: list[Callable[[], None]] = []
+        self.drain_within = drain_within
+        self.dropped_at_stop = 0
+        """Messages still queued ``drain_within`` seconds after stopping began, dropped."""
         self.commands: dict[str, CommandEntry] = {}
         self._connect()
         if connector is not None:
@@ -176,6 +189,10 @@ class Deployment:
         """Ask :meth:`run` to return (safe from a signal handler)."""
         self._stop.set()
 
+    def on_stopping(self, callback: Callable[[], None]) -> None:
+        """Call ``callback`` when the deployment begins to stop, before its queues drain."""
+        self._stopping.append(callback)
+
     async def _start_all(self) -> None:
         for component in self.instances.values():
             component.register_commands()
@@ -219,12 +236,16 @@ class Deployment:
             raise
 
     async def _stop_all(self) -> None:
-        # 1. timers and spawned tasks stop; 2. queues drain; 3. active tasks end; 4. shutdown hooks.
+        # 0. sources outside the components stop; 1. timers and spawned tasks stop; 2. queues
+        # drain (for at most drain_within seconds); 3. active tasks end; 4. shutdown hooks.
+        for callback in self._stopping:
+            callback()
+        deadline = None if self.drain_within is None else time.monotonic() + self.drain_within
         for task in list(self._tasks):
             task.cancel()
         if self._tasks:
             await asyncio.gather(*self._tasks, return_exceptions=True)
-        await self._drain()
+        await self._drain(deadline=deadline)
         for component in self.instances.values():
             component._request_stop()
         # an async handler still waiting (on a timer, on an action) will not finish now that timers
@@ -232,9 +253,16 @@ class Deployment:
         for name, task in self._active.items():
             if self.instances[name]._awaiting_handler:
                 task.cancel()
+        if self._active and deadline is not None:
+            left = max(0.0, deadline - time.monotonic())
+            _, late = await asyncio.wait(self._active.values(), timeout=left)
+            for task in late:
+                task.cancel()
         if self._active:
             await asyncio.gather(*self._active.values(), return_exceptions=True)
         self._active.clear()
+        if deadline is not None and time.monotonic() >= deadline:
+            self.dropped_at_stop += self._discard_queued()
         for component in self._shutdown_order():
             await self._drain_now()
             component.shutdown()
@@ -250,16 +278,29 @@ class Deployment:
                 seen.append(c)
         return others + seen
 
-    async def _drain(self, rounds: int = 1000) -> None:
-        """Let active components empty their queues (the loop keeps running)."""
+    async def _drain(self, rounds: int = 1000, *, deadline: float | None = None) -> None:
+        """Let active components empty their queues (the loop keeps running), until ``deadline``
+        (:func:`time.monotonic`) at most."""
         for _ in range(rounds):
-            await settle()
+            if deadline is not None and time.monotonic() >= deadline:
+                return
+            await settle(100 if deadline is not None else 10_000)
             if not any(
                 c._queue is not None and len(c._queue)
                 for c in self.instances.values()
                 if c.kind == "active"
             ):
                 return
+
+    def _discard_queued(self) -> int:
+        """Empty every queue; returns how many messages were dropped."""
+        dropped = 0
+        for component in self.instances.values():
+            q = component._queue
+            while q is not None and len(q):
+                q.pop()
+                dropped += 1
+        return dropped
 
     async def _drain_now(self) -> None:
         """Run every message still queued anywhere, on this task (after the component tasks ended)."""

@@ -35,7 +35,8 @@ from fprimepy.core.types import (
     fw_type_of,
     qualified_type_name,
 )
-from fprimepy.errors import InputError, Location
+from fprimepy.errors import InputError, Location, brief
+from fprimepy.reading import read_json
 from fprimepy.topology.build import load_topology
 from fprimepy.version import VERSION
 
@@ -182,7 +183,7 @@ class Dictionary:
         if found is None:
             close = difflib.get_close_matches(name, list(self.commands), n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
-            raise InputError(f"unknown command {name!r}{hint}", where, source_line=line)
+            raise InputError(f"unknown command {brief(name)}{hint}", where, source_line=line)
         return found
 
     # ------------------------------------------------------------------ from a topology
@@ -527,12 +528,7 @@ def load_dictionary(path: Path | str) -> Dictionary:
     p = Path(path)
     if p.suffix in (".yaml", ".yml"):
         return Dictionary.from_topology(load_topology(p))
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"cannot read dictionary: {exc.strerror}", Location(str(p))) from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"not JSON: {exc.msg}", Location(str(p), exc.lineno, exc.colno)) from None
+    data = read_json(p, what="dictionary")
     if not isinstance(data, dict):
         raise InputError("a dictionary must be a JSON object", Location(str(p), 1, 1))
     return Dictionary.from_json(data, str(p))

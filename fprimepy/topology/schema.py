@@ -25,14 +25,14 @@ from typing import Any, Literal
 import pydantic
 from pydantic import BaseModel, ConfigDict, Field
 
-from fprimepy.errors import InputError, Location
+from fprimepy.errors import InputError, Location, brief
 from fprimepy.topology.yamlsource import load_yaml, location_of
 
 __all__ = ("ConnectionSpec", "InstanceSpec", "PatternSpec", "TopologySpec", "load_topology_spec")
 
 PATTERN_KINDS = ("command", "event", "telemetry", "param", "time")
 
-_ENDPOINT = r"([A-Za-z_]\w*)\.([A-Za-z_]\w*)(?:\[(\d+)\])?"
+_ENDPOINT = r"([A-Za-z_]\w*)\.([A-Za-z_]\w*)(?:\[(\d{1,9})\])?"  # a port index is an I32
 _CONNECTION = re.compile(rf"^\s*{_ENDPOINT}\s*->\s*{_ENDPOINT}\s*$")
 
 
@@ -42,7 +42,7 @@ class _Model(BaseModel):
 
 class InstanceSpec(_Model):
     class_: str = Field(alias="class", description="dotted path of the component class")
-    base_id: int = Field(0, ge=0)
+    base_id: int = Field(0, ge=0, le=0xFFFF_FFFF)  # F Prime's ids are U32
     queue_size: int = Field(16, ge=1)
     priority: int = 0
     init: dict[str, Any] = Field(default_factory=dict)
@@ -91,7 +91,8 @@ class TopologySpec(_Model):
             m = _CONNECTION.match(text)
             if m is None:
                 raise InputError(
-                    f"connection {text!r} is not of the form 'source.port[index] -> target.port[index]'",
+                    f"connection {brief(text, 80)} is not of the form "
+                    "'source.port[index] -> target.port[index]'",
                     where or Location(self.source),
                 )
             src, sport, sidx, dst, dport, didx = m.groups()
@@ -129,5 +130,7 @@ def load_topology_spec(path: Path | str) -> tuple[TopologySpec, list[ConnectionS
             message = f"unknown key {loc[-1]!r}"
         elif error["type"] == "missing":
             message = f"missing key {loc[-1]!r}"
+        elif loc[-1:] == ("base_id",) and error["type"] == "less_than_equal":
+            message = "at most 0xffffffff: F Prime's ids are U32"
         raise InputError(f"{field}: {message}", where) from None
     return spec, spec.parsed_connections(raw), raw

@@ -10,7 +10,8 @@
 
 A time is ``R`` + ``HH:MM:SS[.fff]`` (or seconds, ``R1.5``) relative to the end of the previous
 command (the start of the sequence for the first), or an absolute UTC time compared with the
-deployment's time tags. A line that does not parse, names an unknown command, or has arguments
+deployment's time tags. Both are F Prime times, U32 seconds: a relative time is at most
+4294967295 s, an absolute one from 1970-001T00:00:00 to 2106-038T06:28:15; another is refused. A line that does not parse, names an unknown command, or has arguments
 that do not fit is an :class:`~fprimepy.errors.InputError` at ``file:line:col``, raised before
 anything is sent. A command that answers anything but OK stops the sequence (as F Prime's
 ``CmdSequencer`` does).
@@ -26,7 +27,8 @@ from pathlib import Path
 from typing import Any
 
 from fprimepy.core.fw import CmdResponse
-from fprimepy.errors import InputError, Location
+from fprimepy.errors import InputError, Location, brief
+from fprimepy.reading import read_text
 from fprimepy.topology.arguments import convert_argument, encode_args, split_arguments
 from fprimepy.topology.dictionary import CommandDef, Dictionary
 
@@ -86,25 +88,59 @@ class SequenceResult:
         return None
 
 
+#: the longest relative time and the latest absolute time: F Prime's times are U32 seconds (and
+#: microseconds), since 1970 for an absolute time (so from 1970-001T00:00:00 to 2106-038T06:28:15)
+MAX_SECONDS = 2**32 - 1
+_RELATIVE_RANGE = "a relative time is at most 4294967295 s (F Prime's times are U32 seconds)"
+_ABSOLUTE_RANGE = (
+    "an absolute time is from 1970-001T00:00:00 to 2106-038T06:28:15 (U32 seconds since 1970)"
+)
+
+
+class _OutOfRange(ValueError):
+    """A time that reads well but is no F Prime time; ``str()`` says which times are."""
+
+
+def _number(digits: str) -> float:
+    """The value of a run of digits (with an optional fraction), refused past ~U32 range before
+    converting (an integer of 5,000 digits is not converted, nor read as infinity)."""
+    whole = digits.split(".", 1)[0].lstrip("0")
+    if len(whole) > 10:
+        raise _OutOfRange(_RELATIVE_RANGE)
+    return float(digits) if "." in digits else int(digits or "0")
+
+
 def _parse_time(token: str) -> tuple[bool, float] | None:
+    """``(relative, seconds)`` of a time token, ``None`` if it is no time.
+
+    Raises:
+        _OutOfRange: for a time that is not one of F Prime's.
+    """
     m = _RELATIVE.match(token)
     if m:
         a, b, s = m.groups()
         if a is not None and b is not None:
-            return True, int(a) * 3600 + int(b) * 60 + float(s)
-        if a is not None:
-            return True, int(a) * 60 + float(s)
-        return True, float(s)
+            seconds = _number(a) * 3600 + _number(b) * 60 + _number(s)
+        elif a is not None:
+            seconds = _number(a) * 60 + _number(s)
+        else:
+            seconds = _number(s)
+        if seconds > MAX_SECONDS:
+            raise _OutOfRange(_RELATIVE_RANGE)
+        return True, float(seconds)
     m = _DOY.match(token)
     if m:
         year, day, hh, mm, ss = m.groups()
-        if not 1 <= int(day) <= 366 or int(hh) > 23 or int(mm) > 59 or float(ss) >= 61:
+        leap = int(year) % 4 == 0 and (int(year) % 100 != 0 or int(year) % 400 == 0)
+        if not 1 <= int(day) <= 365 + leap or int(hh) > 23 or int(mm) > 59 or float(ss) >= 61:
             return None
+        if not 1970 <= int(year) <= 2106:
+            raise _OutOfRange(_ABSOLUTE_RANGE)
         start = datetime(int(year), 1, 1, tzinfo=UTC)
         moment = start + timedelta(
             days=int(day) - 1, hours=int(hh), minutes=int(mm), seconds=float(ss)
         )
-        return False, moment.timestamp()
+        return False, _in_range(moment.timestamp())
     if _ISO.match(token):
         try:
             moment = datetime.fromisoformat(token.replace("Z", "+00:00"))
@@ -112,8 +148,18 @@ def _parse_time(token: str) -> tuple[bool, float] | None:
             return None
         if moment.tzinfo is None:
             moment = moment.replace(tzinfo=UTC)
-        return False, moment.timestamp()
+        try:
+            stamp = moment.timestamp()
+        except (ValueError, OverflowError):
+            raise _OutOfRange(_ABSOLUTE_RANGE) from None
+        return False, _in_range(stamp)
     return None
+
+
+def _in_range(stamp: float) -> float:
+    if not 0 <= stamp <= MAX_SECONDS:
+        raise _OutOfRange(_ABSOLUTE_RANGE)
+    return stamp
 
 
 def _strip_comment(line: str) -> str:
@@ -146,11 +192,18 @@ def parse_sequence(text: str, dictionary: Dictionary, source: str = "<sequence>"
             tokens = split_arguments(body)
         except ValueError as exc:
             raise fail("unterminated string", int(exc.args[1]) + 1) from None
+        if not tokens:
+            raise fail("a line is a time, a command and its arguments", 1)
         time_token = tokens[0]
-        parsed = _parse_time(time_token.text)
+        try:
+            parsed = _parse_time(time_token.text)
+        except _OutOfRange as exc:
+            raise fail(
+                f"time {brief(time_token.text)} is out of range: {exc}", time_token.col
+            ) from None
         if parsed is None:
             raise fail(
-                f"bad time {time_token.text!r}: expected R[HH:MM:]SS[.fff] (relative) or "
+                f"bad time {brief(time_token.text)}: expected R[HH:MM:]SS[.fff] (relative) or "
                 "YYYY-DDDTHH:MM:SS / YYYY-MM-DDTHH:MM:SSZ (absolute UTC)",
                 time_token.col,
             )
@@ -209,11 +262,7 @@ def load_sequence(path: Path | str, dictionary: Dictionary) -> Sequence:
         InputError: if it cannot be read or a line is bad.
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read sequence: {exc.strerror}", Location(str(p))) from None
-    return parse_sequence(text, dictionary, str(p))
+    return parse_sequence(read_text(p, what="sequence"), dictionary, str(p))
 
 
 Sender = Callable[[CommandDef, bytes], Any]  # returns an awaitable CmdResponse

@@ -8,6 +8,7 @@ from typing import Any
 import yaml
 
 from fprimepy.errors import InputError, Location
+from fprimepy.reading import YamlLoader, read_text, yaml_error
 
 __all__ = ("LineDict", "LineList", "load_yaml", "location_of")
 
@@ -28,7 +29,7 @@ class LineList(list[Any]):
     lines: list[tuple[int, int]]
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(YamlLoader):
     source: str = "<yaml>"
 
 
@@ -37,8 +38,13 @@ def _mapping(loader: _Loader, node: yaml.MappingNode) -> LineDict:
     result.line, result.col = node.start_mark.line + 1, node.start_mark.column + 1
     result.lines = {}
     for key_node, value_node in node.value:
-        key = loader.construct_object(key_node, deep=True)
         where = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
+        if not isinstance(key_node, yaml.ScalarNode):
+            raise InputError(
+                "a key must be a single value, not a list or a mapping",
+                Location(loader.source, *where),
+            )
+        key = loader.construct_object(key_node, deep=True)
         if key in result:
             first = result.lines[key][0]
             raise InputError(
@@ -62,24 +68,18 @@ _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequen
 
 
 def load_yaml(path: Path | str, text: str | None = None) -> Any:
-    """Parse a YAML file; malformed YAML raises :class:`InputError` with its line and column."""
+    """Parse a YAML file (read with :func:`~fprimepy.reading.read_text`, composed with the limits of
+    :class:`~fprimepy.reading.YamlLoader`); malformed YAML raises :class:`InputError` with its line
+    and column."""
     source = str(path)
     if text is None:
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise InputError(f"cannot read: {exc.strerror or exc}", Location(source)) from None
+        text = read_text(path)
     loader = _Loader(text)
     loader.source = source
     try:
         return loader.get_single_data()
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = Location(source, mark.line + 1, mark.column + 1) if mark else Location(source)
-        line = text.splitlines()[mark.line] if mark and mark.line < len(text.splitlines()) else None
-        raise InputError(
-            f"malformed YAML: {exc.problem or exc.context}", where, source_line=line
-        ) from None
+    except yaml.YAMLError as exc:
+        raise yaml_error(exc, source, text, "malformed YAML") from None
     finally:
         loader.dispose()
 

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from fprimepy.errors import InputError, Location
+from fprimepy.reading import YamlLoader, read_text, yaml_error
 from fprimepy.transport.config import nodes_file_path
 from fprimepy.transport.partition import DEFAULT_NODE
 
@@ -94,14 +95,11 @@ def assign_nodes(
     import yaml
 
     source = Path(topology_path)
+    text = read_text(source, what="topology")
     try:
-        raw = yaml.safe_load(source.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(
-            f"cannot read the topology: {exc.strerror}", Location(str(source))
-        ) from None
+        raw = yaml.load(text, Loader=YamlLoader)
     except yaml.YAMLError as exc:
-        raise InputError(f"not valid YAML: {exc}", Location(str(source))) from None
+        raise yaml_error(exc, str(source), text) from None
     if not isinstance(raw, dict) or not isinstance(raw.get("instances"), dict):
         raise InputError(
             "a topology file must be a mapping with 'instances'", Location(str(source), 1, 1)

@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from fprimepy.errors import InputError, Location
+from fprimepy.reading import YamlLoader, read_text, yaml_error
 
 __all__ = (
     "Mode",
@@ -122,9 +123,10 @@ def read_nodes_file(path: Path | str) -> NodesFile:
         return NodesFile()
     source = str(p)
     try:
-        raw = yaml.safe_load(p.read_text(encoding="utf-8")) or {}
+        text = read_text(p, what="nodes file")
+        raw = yaml.load(text, Loader=YamlLoader) or {}
     except yaml.YAMLError as exc:
-        raise InputError(f"not valid YAML: {exc}", Location(source)) from None
+        raise yaml_error(exc, source, text) from None
     if not isinstance(raw, dict):
         raise InputError("a nodes file is a mapping with 'nodes'", Location(source, 1, 1))
     nodes: dict[str, NodeConfig] = {}

@@ -80,3 +80,67 @@ async def test_virtual_clock_workstation_time_is_its_epoch_plus_virtual_seconds(
     await clock.advance(2.5)
     assert clock.now() == 2.5
     assert clock.workstation_time() == 1_800_000_002.5
+
+
+async def test_virtual_time_waits_for_work_off_the_loop() -> None:
+    """``to_thread`` work takes no virtual time: ``advance`` passes no deadline before it returns,
+    however long it takes on the machine, so the order of events does not depend on it."""
+    import threading
+
+    clock = VirtualClock()
+    release = threading.Event()
+    log: list[str] = []
+
+    async def reader() -> None:
+        data = await clock.to_thread(lambda: release.wait(5.0) and "data")
+        log.append(f"read {data} at {clock.now()}")
+
+    async def ticker() -> None:
+        await clock.sleep(1.0)
+        log.append(f"tick at {clock.now()}")
+
+    tasks = [asyncio.create_task(reader()), asyncio.create_task(ticker())]
+    await asyncio.sleep(0)
+    advancing = asyncio.create_task(clock.advance(2.0))
+    await asyncio.sleep(0.1)  # the loop runs meanwhile; time does not
+    assert clock.busy == 1 and clock.now() == 0.0 and log == [] and not advancing.done()
+    release.set()
+    await advancing
+    assert log == ["read data at 0.0", "tick at 1.0"]
+    assert clock.now() == 2.0 and clock.busy == 0
+    await asyncio.gather(*tasks)
+
+
+async def test_autojump_waits_for_work_off_the_loop() -> None:
+    import threading
+
+    clock = VirtualClock(autojump=True)
+    release = threading.Event()
+    jumper = asyncio.create_task(clock.run_autojump())
+    sleeper = asyncio.create_task(clock.sleep(10.0))
+    work = asyncio.create_task(clock.to_thread(release.wait, 5.0))
+    await asyncio.sleep(0.1)
+    assert clock.now() == 0.0 and not sleeper.done()
+    release.set()
+    assert await work is True
+    await sleeper
+    assert clock.now() == 10.0
+    jumper.cancel()
+    await asyncio.gather(jumper, return_exceptions=True)
+
+
+async def test_to_thread_on_the_real_clock_keeps_the_loop_running() -> None:
+    clock = RealClock()
+    ticks = 0
+
+    async def tick() -> None:
+        nonlocal ticks
+        while True:
+            await asyncio.sleep(0.01)
+            ticks += 1
+
+    ticker = asyncio.create_task(tick())
+    await clock.to_thread(time.sleep, 0.2)
+    ticker.cancel()
+    await asyncio.gather(ticker, return_exceptions=True)
+    assert ticks >= 5

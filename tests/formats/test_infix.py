@@ -6,10 +6,11 @@ import random
 
 import pytest
 
-from fprimepy.errors import InputError
+from fprimepy.errors import InputError, Location
 from fprimepy.formats.infix import names_resolver, parse_infix, parse_ltl, to_infix
 from fprimepy.logic.formula import (
     FALSE,
+    MAX_NESTING,
     TRUE,
     And,
     Formula,
@@ -167,11 +168,21 @@ def _negations(f: Formula) -> int:
     return depth
 
 
-@pytest.mark.parametrize(
-    "text", ["!" * 5000 + "a", "!(" * 5000 + "a" + ")" * 5000, "(" * 5000 + "!a" + ")" * 5000]
-)
-def test_deeply_nested_formulas_parse_without_recursion(text: str) -> None:
+@pytest.mark.parametrize("text", ["!" * 5000 + "a", "!(" * 5000 + "a" + ")" * 5000])
+def test_deeply_nested_formulas_are_refused_without_recursion(text: str) -> None:
     depth = text.count("!")
+    with pytest.raises(InputError, match=f"nested {depth} levels deep: at most 100 levels"):
+        parse_infix(text, {"a"})
+    with pytest.raises(InputError, match=f"nested {depth} levels deep") as info:
+        parse_ltl(f"[]<>({text})", file="deep.ltl", line=3)
+    assert info.value.location == Location("deep.ltl", 3, 1)
+
+
+@pytest.mark.parametrize(
+    "text", ["!(" * MAX_NESTING + "a" + ")" * MAX_NESTING, "(" * 5000 + "!a" + ")" * 5000]
+)
+def test_formulas_nested_to_the_limit_parse_without_recursion(text: str) -> None:
+    depth = text.count("!")  # parentheses alone nest no operator
     assert _negations(parse_infix(text, {"a"})) == depth
     [(kind, formula)] = parse_ltl(f"[]<>({text})")
     assert kind == "liveness" and _negations(formula) == depth

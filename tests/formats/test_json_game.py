@@ -119,14 +119,17 @@ def test_slugsin_and_json_of_a_corpus_game_give_the_same_bdds(corpus: Path, name
 # --------------------------------------------------------------------------- deep input
 
 
-def test_a_formula_nested_5000_deep_is_read_without_recursion() -> None:
+def test_a_formula_nested_5000_deep_is_refused_without_recursion() -> None:
     deep = "!(" * 5000 + "x" + ")" * 5000
+    with pytest.raises(InputError, match="nested 5000 levels deep: at most 100"):
+        parse_game_json(json.dumps({"env_vars": ["x"], "sys_vars": [], "env_init": deep}))
+    deep = "!(" * 100 + "x" + ")" * 100
     game = parse_game_json(json.dumps({"env_vars": ["x"], "sys_vars": [], "env_init": deep}))
     f = game.env_init[0].formula
     depth = 0
     while isinstance(f, Not):
         f, depth = f.arg, depth + 1
-    assert (depth, f) == (5000, Var("x"))
+    assert (depth, f) == (100, Var("x"))
 
 
 def test_json_nested_too_deeply_is_an_input_error() -> None:

@@ -140,11 +140,14 @@ def test_a_compiled_corpus_project_reads_back_as_written(
 # --------------------------------------------------------------------------- deep input
 
 
-def test_a_formula_nested_5000_deep_is_read_without_recursion() -> None:
+def test_a_formula_nested_5000_deep_is_refused_without_recursion() -> None:
     deep = "!(" * 5000 + "e.person" + ")" * 5000
+    with pytest.raises(InputError, match="nested 5000 levels deep: at most 100"):
+        parse_jtlv(SMV, LTL.replace("[](TRUE)", f"[]({deep})"))
+    deep = "!(" * 100 + "e.person" + ")" * 100
     game = parse_jtlv(SMV, LTL.replace("[](TRUE)", f"[]({deep})"))
     f = game.env_safety[0].formula
     depth = 0
     while isinstance(f, Not):
         f, depth = f.arg, depth + 1
-    assert (depth, f) == (5000, Var("person"))
+    assert (depth, f) == (100, Var("person"))

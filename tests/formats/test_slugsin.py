@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from fprimepy.errors import InputError
+from fprimepy.errors import InputError, Location
 from fprimepy.formats.slugsin import (
     game_to_slugsin,
     parse_slugsin,
@@ -189,7 +189,7 @@ def test_other_shapes_are_written_as_equivalent_formulas() -> None:
     )
     back = parse_slugsin(game_to_slugsin(game))
     assert [c.formula for c in back.sys_safety] == [
-        And((a, And((b, Next(c))))),
+        And((a, b, Next(c))),
         Or((Not(a), Next(c))),
         Not(Not(Iff(b, And((Next(a), Next(c)))))),
     ]
@@ -208,19 +208,21 @@ def test_a_corpus_game_reads_back_as_written(corpus: Path, name: str) -> None:
 # --------------------------------------------------------------------------- deep input
 
 
-def test_a_formula_nested_5000_deep_reads_and_writes_without_recursion() -> None:
+def test_a_formula_nested_5000_deep_is_refused_and_a_chain_of_5000_is_flat() -> None:
     deep = "! " * 5000 + "a"
-    game = parse_slugsin(f"[INPUT]\na\n[SYS_LIVENESS]\n{deep}\n& a " + "& a " * 4999 + "a\n")
-    f = game.sys_liveness[0].formula
-    depth = 0
-    while isinstance(f, Not):
-        f, depth = f.arg, depth + 1
-    assert (depth, f) == (5000, Var("a"))
-    chain = game.sys_liveness[1].formula
-    for _ in range(5000):
-        assert isinstance(chain, And)
-        chain = chain.args[1]
-    assert chain == Var("a")
+    with pytest.raises(InputError, match="nested 5000 levels deep: at most 100") as info:
+        parse_slugsin(f"[INPUT]\na\n[SYS_LIVENESS]\n{deep}\n", "deep.slugsin")
+    assert info.value.location == Location("deep.slugsin", 4, 1)
+    game = parse_slugsin("[INPUT]\na\n[SYS_LIVENESS]\n& a " + "& a " * 4999 + "a\n")
+    chain = game.sys_liveness[0].formula
+    assert chain == And((Var("a"),) * 5001)
     text = game_to_slugsin(game)
-    assert deep in text.splitlines()
-    assert len(parse_slugsin(text).sys_liveness) == 2
+    assert parse_slugsin(text).sys_liveness[0].formula == chain
+    # a chain nested to the left is flat too, and a shared ($) subformula stays shared
+    left = parse_slugsin("[INPUT]\na\nb\n[SYS_LIVENESS]\n" + "| " * 3000 + "a" + " b" * 3000)
+    assert left.sys_liveness[0].formula == Or((Var("a"),) + (Var("b"),) * 3000)
+    [shared] = parse_slugsin("[INPUT]\na\nb\n[ENV_TRANS]\n$ 2 & a b & ?0 & ?0 a\n").env_safety
+    ab = And((Var("a"), Var("b")))
+    assert shared.formula == And((ab, ab, Var("a")))
+    assert isinstance(shared.formula, And)
+    assert shared.formula.args[0] is shared.formula.args[1]

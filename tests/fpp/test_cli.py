@@ -24,7 +24,7 @@ def test_export_with_dictionary_and_check(
     assert code == 0
     assert capsys.readouterr().out.splitlines() == [
         f"wrote {out}: 15 FPP files",
-        f"wrote {dictionary}: 16 commands, 32 events, 14 channels, 3 parameters",
+        f"wrote {dictionary}: 16 commands, 33 events, 14 channels, 3 parameters",
         "fpp-check: ok",
     ]
     assert (out / "topology.fpp").read_text().count("topology Ref {") == 1

@@ -248,7 +248,7 @@ def test_region_names_must_be_propositions(write: Write) -> None:
 
 
 def test_invalid_yaml_is_an_error_with_its_line(write: Write) -> None:
-    with pytest.raises(InputError, match=r"m.yaml:2: not valid YAML"):
+    with pytest.raises(InputError, match=r"m.yaml:2:1: not valid YAML"):
         load_map(write("m.yaml", "boundary: [[0, 0]\nregions: ]\n"))
 
 

@@ -70,3 +70,53 @@ def test_no_op_command_emits_its_event() -> None:
         "Received a NO-OP command",
         "Received a NO-OP string=hello",
     ]
+
+
+async def test_a_command_whose_routing_call_fails_answers_execution_error_at_once() -> None:
+    """A component on a node that is away: the call raises (PeerUnavailableError)."""
+    h = make()
+    h.invoke("compCmdReg", 2, 0x777)
+
+    def away(index: int, opcode: int, seq: int, args: object) -> None:
+        raise ConnectionError("simManager.cmdIn[0] is on node b, which is not reachable")
+
+    h.on_from("compCmdSend", away)
+    async with h.running():
+        future = h.component.submit(0x777)
+        h.dispatch_all()
+        assert await asyncio.wait_for(future, 1) is CmdResponse.EXECUTION_ERROR
+    assert h.component.pending_commands == 0
+    assert h.events["OpCodeError"][0].text == "Opcode 777 completed with error EXECUTION_ERROR"
+    assert "not reachable" in h.events["HandlerFault"][0].text
+    assert h.tlm("CommandErrors") == [1]
+
+
+def test_a_sequencer_command_whose_routing_call_fails_is_answered_to_its_source() -> None:
+    h = make()
+    h.invoke("compCmdReg", 0, 0x10)
+
+    def away(index: int, opcode: int, seq: int, args: object) -> None:
+        raise ConnectionError("away")
+
+    h.on_from("compCmdSend", away)
+    h.invoke("seqCmdBuff", 1, 0x10, 42, [])
+    h.dispatch_all()
+    (status,) = h.from_port["seqCmdStatus"]
+    assert (status.index, status.args) == (1, (0x10, 42, CmdResponse.EXECUTION_ERROR))
+    assert h.component.pending_commands == 0
+
+
+async def test_sources_outside_the_components_get_half_the_queue() -> None:
+    """The other half stays for the responses of the commands in progress."""
+    h = ComponentHarness(CommandDispatcher, name="cmdDisp", base_id=0x100, queue_size=8)
+    dispatcher = h.component
+    assert dispatcher.room() == 4
+    futures = [dispatcher.submit(0x999) for _ in range(4)]
+    assert dispatcher.room() == 0
+    waiting = asyncio.ensure_future(dispatcher.wait_room())
+    await asyncio.sleep(0)
+    assert not waiting.done()
+    h.dispatch_all()  # the dispatcher takes them (INVALID_OPCODE)
+    await asyncio.wait_for(waiting, 1)
+    assert dispatcher.room() == 4
+    assert [f.result() for f in futures] == [CmdResponse.INVALID_OPCODE] * 4

@@ -12,7 +12,7 @@ from typing import Any
 import pytest
 
 from fprimepy.components.demo import Counter
-from fprimepy.components.svc import CommandDispatcher, PrmDb
+from fprimepy.components.svc import CommandDispatcher, EventLogger, PrmDb
 from fprimepy.core.fw import CmdResponse, ParamValid
 from fprimepy.core.types import U32, serialize
 from fprimepy.topology import Deployment, load_topology
@@ -253,3 +253,35 @@ async def test_a_node_stamps_its_events_on_the_time_nodes_clock_before_and_after
                 "times: UTC on node a's clock (its time source); every node stamps its events "
                 "on this clock"
             )
+
+
+async def test_a_command_to_an_absent_node_answers_execution_error_at_once(
+    services: Runner,
+) -> None:
+    start = 0x1000  # simManager.START, on node b
+    async with run_a_without_b(services) as a:
+        dispatcher = a["cmdDisp"]
+        assert isinstance(dispatcher, CommandDispatcher)
+        began = time.monotonic()
+        assert await asyncio.wait_for(a.command(start), 5.0) == CmdResponse.EXECUTION_ERROR
+        assert time.monotonic() - began < 2.0  # at once, not after a timeout
+        assert dispatcher.pending_commands == 0
+        logger = a["eventLogger"]
+        assert isinstance(logger, EventLogger)
+        texts = {r.name: r.text for r in logger.history}
+        assert texts["OpCodeError"] == "Opcode 1000 completed with error EXECUTION_ERROR"
+        fault = texts["HandlerFault"]
+        assert "PeerUnavailableError" in fault and "simManager" in fault
+
+
+@asynccontextmanager
+async def run_a_without_b(services: Runner) -> AsyncIterator[Deployment]:
+    """Node a, once node b has registered its commands there and left."""
+    start = 0x1000
+    async with services("a", wait=False) as (a, link):
+        dispatcher = a["cmdDisp"]
+        assert isinstance(dispatcher, CommandDispatcher)
+        async with services("b"):
+            await until(lambda: start in dispatcher.table)
+        await until(lambda: not link.present.get("b", False))
+        yield a
