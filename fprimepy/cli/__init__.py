@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 
 from rich.console import Console
 
+from fprimepy.cli._import_path import apply_import_paths
 from fprimepy.errors import InputError, RuntimeFault
 from fprimepy.version import VERSION
 
@@ -62,6 +63,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     func: Handler = args.func
     err = Console(stderr=True, highlight=False, soft_wrap=True)
     try:
+        apply_import_paths(args)
         return func(args)
     except InputError as exc:
         err.print(f"error: {exc.context()}", markup=False)

@@ -21,9 +21,24 @@ from typing import Any, TypeVar
 
 from fprimepy.errors import InputError
 
-__all__ = ("add_ground_options", "run_with_ground")
+__all__ = ("add_ground_options", "add_token_option", "run_with_ground")
 
 T = TypeVar("T")
+
+
+def add_token_option(p: argparse.ArgumentParser | Any, *, server: bool = False) -> None:
+    """``--token-file FILE``: the shared token of :mod:`fprimepy.gds.auth`."""
+    p.add_argument(
+        "--token-file",
+        default=None,
+        metavar="FILE",
+        help=(
+            "with --serve: take commands only from clients that prove they know the token in FILE"
+            if server
+            else "prove to the server that this client knows the token in FILE"
+        )
+        + " (default: $FPRIMEPY_TOKEN_FILE)",
+    )
 
 
 def add_ground_options(p: argparse.ArgumentParser) -> None:
@@ -54,6 +69,7 @@ def add_ground_options(p: argparse.ArgumentParser) -> None:
         default="fprime",
         help="ground framing (fprime-gds --framing-selection fprime | space-packet-space-data-link)",
     )
+    add_token_option(g, server=True)
 
 
 def _target(args: argparse.Namespace) -> tuple[str, int] | None:
@@ -84,10 +100,16 @@ async def run_with_ground(
         InputError: for contradictory or malformed options (``body`` is then closed unrun).
     """
     from fprimepy.gds.address import parse_address
+    from fprimepy.gds.auth import token_option
     from fprimepy.gds.link import GroundLink
 
+    token: bytes | None = None
     try:
         target = _target(args)
+        if args.serve is not None:
+            token = token_option(args.token_file)
+        elif args.token_file is not None:
+            raise InputError("--token-file is for --serve (a ground system that listens has none)")
     except InputError:
         body.close()
         raise
@@ -97,7 +119,7 @@ async def run_with_ground(
     def note(message: str) -> None:
         console.print(f"[dim]{message}[/dim]")
 
-    link = GroundLink(deployment, framing=args.framing, note=note)
+    link = GroundLink(deployment, framing=args.framing, note=note, token=token)
     wait = bool(getattr(args, "wait_ground", False))
     if target is not None:
         host, port = target
@@ -111,7 +133,9 @@ async def run_with_ground(
 
     def ready(lk: GroundLink) -> None:
         console.print(
-            f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing)"
+            f"[dim]ground link: serving on {host}:{lk.port} ({args.framing} framing"
+            + (", clients must prove the token" if token is not None else "")
+            + ")"
             + (", starting when the first client connects" if wait else "")
             + "[/dim]"
         )

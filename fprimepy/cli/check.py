@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("register",)
 
 
@@ -14,6 +16,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Load a topology, check it as the runtime would (classes, ids, ports and their types, connections, patterns) and print its instances and connections. Nothing runs. Exit 2 with file:line:col on the first error.",
     )
     p.add_argument("topology", help="topology YAML file")
+    add_import_path_option(p)
     p.set_defaults(func=_check)
 
 

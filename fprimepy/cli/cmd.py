@@ -16,6 +16,9 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._ground_options import add_token_option
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("EXIT_NO_RESPONSE", "register")
 
 EXIT_NO_RESPONSE = 124
@@ -42,6 +45,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="SECONDS",
         help="wait this long for the response (and at most 5 s for the server's dictionary)",
     )
+    add_token_option(p)
+    add_import_path_option(p)
     p.add_argument("command", metavar="MNEMONIC", help="instance.COMMAND")
     p.add_argument("args", nargs="*", metavar="ARG", help="the command's arguments")
     p.set_defaults(func=_cmd)
@@ -55,6 +60,7 @@ def _cmd(args: argparse.Namespace) -> int:
     from fprimepy.core.fw import CmdResponse
     from fprimepy.errors import InputError, RuntimeFault
     from fprimepy.gds.address import parse_address
+    from fprimepy.gds.auth import token_option
     from fprimepy.gds.codec import encode_args
     from fprimepy.gds.dictionary import CommandDef, Dictionary
     from fprimepy.gds.dictlink import DICTIONARY_WAIT
@@ -73,6 +79,7 @@ def _cmd(args: argparse.Namespace) -> int:
             raise InputError(f"{definition.name}: {exc}") from None
 
     given = remote_dictionary(args.dictionary)
+    token = token_option(args.token_file)
     if given is not None:
         checked(given)  # a bad command line fails before connecting
     console = Console(highlight=False)
@@ -80,7 +87,7 @@ def _cmd(args: argparse.Namespace) -> int:
 
     async def main() -> CmdResponse | None:
         nonlocal definition
-        ground = RemoteGround(given)
+        ground = RemoteGround(given, token=token)
         try:
             await ground.connect(host, port, dictionary_within=min(args.timeout, DICTIONARY_WAIT))
         except ConnectionError as exc:

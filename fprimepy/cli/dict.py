@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("register",)
 
 
@@ -14,6 +16,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Write the deployment's dictionary in F Prime's JSON format (commands, events, channels, parameters, types, with the ids and opcodes the runtime uses), for fprime-gds, fprime-cli and fprimepy's own ground tools.",
     )
     p.add_argument("topology", help="topology YAML file")
+    add_import_path_option(p)
     p.add_argument(
         "-o",
         "--output",

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("register",)
 
 
@@ -21,6 +23,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Write the topology as flat, classic FPP with explicit ids and opcodes.",
     )
     e.add_argument("topology", help="topology YAML file")
+    add_import_path_option(e)
     e.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write")
     e.add_argument(
         "--dictionary",
@@ -46,6 +49,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "fprime-util build` in its deployment folder.",
     )
     pr.add_argument("topology", help="topology YAML file")
+    add_import_path_option(pr)
     pr.add_argument("-o", "--output", required=True, metavar="DIR", help="project folder to write")
     pr.add_argument(
         "--fprime-root", required=True, metavar="PATH", help="the F Prime framework (v3.5) to use"

@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._ground_options import add_token_option
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("register",)
 
 
@@ -23,6 +26,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "overrides it.",
     )
     p.add_argument("topology", nargs="?", default=None, help="run this topology here")
+    add_import_path_option(p)
     p.add_argument("--connect", default=None, metavar="HOST:PORT", help="attach to 'run --serve'")
     p.add_argument(
         "--dictionary",
@@ -30,6 +34,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="FILE",
         help="with --connect: JSON dictionary or topology YAML (default: the server's)",
     )
+    add_token_option(p)
     p.add_argument("--log-dir", default=None, metavar="DIR", help="run log folder")
     p.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
     p.set_defaults(func=_gds)
@@ -62,6 +67,7 @@ def _gds(args: argparse.Namespace) -> int:
                 dictionary=args.dictionary,
                 virtual_time=args.virtual_time,
                 prepare=prepare,
+                token_file=args.token_file,
             ):
                 await apps[0].run()
         finally:

@@ -19,6 +19,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("STOP_WITHIN", "register")
 
 STOP_WITHIN = 1.0
@@ -32,6 +34,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         description="Run a topology on the asyncio runtime until --duration, Ctrl-C or SIGTERM: on the wall clock, or on a virtual clock as fast as possible (--virtual-time); optionally with a ground link (--gds, --serve), as one node of a distributed deployment (--node), or in the built-in simulator (--scenario).",
     )
     p.add_argument("topology", help="topology YAML file")
+    add_import_path_option(p)
     p.add_argument(
         "--duration", type=float, default=None, metavar="SECONDS", help="stop after this long"
     )

@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import argparse
 
+from fprimepy.cli._ground_options import add_token_option
+from fprimepy.cli._import_path import add_import_path_option
+
 __all__ = ("register",)
 
 
@@ -28,6 +31,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     check.add_argument("file", help="sequence file")
     check.add_argument("dictionary", metavar="DICTIONARY", help="JSON dictionary or topology YAML")
+    add_import_path_option(check)
     check.set_defaults(func=_check)
     run = verbs.add_parser(
         "run",
@@ -37,6 +41,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     run.add_argument("file", help="sequence file")
     run.add_argument("topology", nargs="?", default=None, help="run this topology here")
+    add_import_path_option(run)
     run.add_argument(
         "--connect", default=None, metavar="HOST:PORT", help="send it to a 'fprimepy run --serve'"
     )
@@ -46,6 +51,7 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         metavar="FILE",
         help="with --connect: JSON dictionary or topology YAML (default: the server's)",
     )
+    add_token_option(run)
     run.add_argument("--virtual-time", action="store_true", help="in-process: virtual clock")
     run.set_defaults(func=_run)
 
@@ -102,6 +108,7 @@ def _run(args: argparse.Namespace) -> int:
             connect=args.connect,
             dictionary=dictionary if args.connect else None,
             virtual_time=args.virtual_time,
+            token_file=args.token_file,
         ) as ground:
             steps = sequence
             if steps is None:

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
 
-from fprimepy.errors import InputError, Location
+from fprimepy.errors import InputError
 from fprimepy.files import write_atomic
 from fprimepy.formats.aut import parse_aut_text, to_aut_text
 from fprimepy.formats.dot import to_dot
@@ -16,6 +16,7 @@ from fprimepy.formats.strategy_json import from_json, to_json
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import VarName
+from fprimepy.reading import read_text
 
 __all__ = ("AutomatonFormat", "read_automaton", "spec_sensors", "write_automaton")
 
@@ -91,12 +92,7 @@ def read_automaton(
         InputError: if the file cannot be read or is not an automaton.
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read automaton: {exc.strerror}", Location(str(p))) from None
-    except UnicodeDecodeError:
-        raise InputError("cannot read automaton: not a text file", Location(str(p))) from None
+    text = read_text(p, what="automaton")
     if p.suffix.lower() == ".json" or text.lstrip().startswith("{"):
         aut = from_json(text, file=str(p))
         if region_encoding is not None and aut.region_encoding is None:

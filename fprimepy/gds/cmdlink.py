@@ -22,10 +22,19 @@ followed by a magic word. All big-endian::
     Welcome  : Header(kind=1)[in-flight bound : U16]                      flight -> ground
     Command  : Header(kind=2)[tag : U32][opcode : U32][arguments...]      ground -> flight
     Response : Header(kind=3)[tag : U32][opcode : U32][response : U8]     flight -> ground
+    Challenge: Header(kind=4)[nonce : 16 bytes]                           flight -> ground
+    Proof    : Header(kind=5)[HMAC-SHA256(token, context + nonce) : 32]   ground -> flight
+    Refusal  : Header(kind=6)[reason : UTF-8 text]                        flight -> ground
 
 The Welcome gives the number of commands of one connection the server keeps in flight at once
 (it stops reading the connection at that number, see :mod:`fprimepy.gds.uplink`). A command the
 dispatcher forgets (``cmdDisp.CMD_CLEAR_TRACKING``) gets no response.
+
+A server run with a token (``fprimepy run --serve ... --token-file FILE``, :mod:`fprimepy.gds.auth`)
+sends a Challenge as soon as a client connects and takes nothing else from it until its Proof: a
+client with the token waits for the Challenge before its Hello. A wrong Proof, any other packet
+first, or none within :data:`~fprimepy.gds.auth.AUTH_WITHIN` seconds gets a Refusal saying why,
+and the connection is closed. Until then the client is sent no events, telemetry or dictionary.
 """
 
 from __future__ import annotations
@@ -38,15 +47,23 @@ from fprimepy.core.fw import CmdResponse
 
 __all__ = (
     "COMMAND_DESCRIPTOR",
+    "NONCE_SIZE",
+    "PROOF_SIZE",
+    "Challenge",
     "CommandLinkError",
     "Hello",
     "Kind",
+    "Proof",
+    "Refusal",
     "TaggedCommand",
     "TaggedResponse",
     "Welcome",
     "decode",
+    "encode_challenge",
     "encode_command",
     "encode_hello",
+    "encode_proof",
+    "encode_refusal",
     "encode_response",
     "encode_welcome",
     "is_command_link_packet",
@@ -61,6 +78,9 @@ _TAG_OPCODE = struct.Struct(">II")
 _RESPONSE = struct.Struct(">IIB")
 _BOUND = struct.Struct(">H")
 _PREFIX = COMMAND_DESCRIPTOR.to_bytes(2, "big") + MAGIC
+NONCE_SIZE = 16
+PROOF_SIZE = 32
+_MAX_REASON = 200
 
 
 class Kind(enum.IntEnum):
@@ -68,6 +88,9 @@ class Kind(enum.IntEnum):
     WELCOME = 1
     COMMAND = 2
     RESPONSE = 3
+    CHALLENGE = 4
+    PROOF = 5
+    REFUSAL = 6
 
 
 class CommandLinkError(ValueError):
@@ -98,6 +121,21 @@ class TaggedResponse:
     response: CmdResponse
 
 
+@dataclass(frozen=True)
+class Challenge:
+    nonce: bytes
+
+
+@dataclass(frozen=True)
+class Proof:
+    mac: bytes
+
+
+@dataclass(frozen=True)
+class Refusal:
+    reason: str
+
+
 def is_command_link_packet(packet: bytes) -> bool:
     """Whether ``packet`` (descriptor first) belongs to the command link."""
     return len(packet) >= _HEADER.size and packet[: len(_PREFIX)] == _PREFIX
@@ -123,7 +161,26 @@ def encode_response(tag: int, opcode: int, response: CmdResponse) -> bytes:
     return _header(Kind.RESPONSE) + _RESPONSE.pack(tag, opcode, int(response))
 
 
-def decode(packet: bytes) -> Hello | Welcome | TaggedCommand | TaggedResponse:
+def encode_challenge(nonce: bytes) -> bytes:
+    if len(nonce) != NONCE_SIZE:
+        raise ValueError(f"a challenge nonce is {NONCE_SIZE} bytes, not {len(nonce)}")
+    return _header(Kind.CHALLENGE) + nonce
+
+
+def encode_proof(mac: bytes) -> bytes:
+    if len(mac) != PROOF_SIZE:
+        raise ValueError(f"a proof is {PROOF_SIZE} bytes, not {len(mac)}")
+    return _header(Kind.PROOF) + mac
+
+
+def encode_refusal(reason: str) -> bytes:
+    return _header(Kind.REFUSAL) + reason.encode("utf-8")[:_MAX_REASON]
+
+
+Packet = Hello | Welcome | TaggedCommand | TaggedResponse | Challenge | Proof | Refusal
+
+
+def decode(packet: bytes) -> Packet:
     """The command-link packet in ``packet`` (see :func:`is_command_link_packet`).
 
     Raises:
@@ -144,6 +201,12 @@ def decode(packet: bytes) -> Hello | Welcome | TaggedCommand | TaggedResponse:
         if kind == Kind.RESPONSE and len(body) == _RESPONSE.size:
             tag, opcode, response = _RESPONSE.unpack(body)
             return TaggedResponse(tag, opcode, CmdResponse(response))
+        if kind == Kind.CHALLENGE and len(body) == NONCE_SIZE:
+            return Challenge(body)
+        if kind == Kind.PROOF and len(body) == PROOF_SIZE:
+            return Proof(body)
+        if kind == Kind.REFUSAL and len(body) <= _MAX_REASON:
+            return Refusal(body.decode("utf-8", errors="replace"))
     except ValueError as exc:  # an unknown response code
         raise CommandLinkError(str(exc)) from None
     raise CommandLinkError(f"malformed command link packet (kind {kind}, {len(body)} bytes)")

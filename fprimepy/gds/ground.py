@@ -13,7 +13,10 @@ the dispatcher's events as F Prime's ground system does: ``OpCodeCompleted`` (OK
 outstanding command with that opcode.
 
 A :class:`RemoteGround` made without a dictionary asks the server for it right after connecting
-(:mod:`fprimepy.gds.dictlink`), so ``--connect`` needs no dictionary file.
+(:mod:`fprimepy.gds.dictlink`), so ``--connect`` needs no dictionary file. One made with a
+``token`` waits for the server's Challenge and proves it knows the token before anything else
+(:mod:`fprimepy.gds.auth`); a server that asks for a token the client does not have, or refuses
+the one it has, is a :class:`ConnectionError` that says so.
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
 from fprimepy.core.fw import CmdResponse, EventRecord, TlmRecord
-from fprimepy.gds import cmdlink
+from fprimepy.gds import auth, cmdlink
 from fprimepy.gds.codec import decode_event, decode_telemetry, encode_args
 from fprimepy.gds.dictionary import CommandDef, Dictionary
 from fprimepy.gds.dictlink import (
@@ -165,9 +168,19 @@ class RemoteGround:
     MAX_BACKLOG = 100_000
 
     def __init__(
-        self, dictionary: Dictionary | None = None, *, framing: str = "fprime", hold: bool = False
+        self,
+        dictionary: Dictionary | None = None,
+        *,
+        framing: str = "fprime",
+        hold: bool = False,
+        token: bytes | None = None,
     ) -> None:
         self._dictionary = dictionary
+        self._token = token
+        self._where = "the server"
+        self._challenge: asyncio.Future[bytes] | None = None
+        self._refusal: ConnectionError | None = None
+        """Why the server refused this connection (known once it said so)."""
         # what arrives before the dictionary (or, with ``hold``, before :meth:`release`) waits
         self._backlog: collections.deque[bytes] = collections.deque()
         self._holding = True
@@ -208,7 +221,9 @@ class RemoteGround:
         """Connect to a serving deployment; without a dictionary, get the server's.
 
         Raises:
-            ConnectionError: if nothing answers at ``host:port`` within ``within`` seconds.
+            ConnectionError: if nothing answers at ``host:port`` within ``within`` seconds, or the
+                server refuses the connection (it asks for a token this client lacks, or the
+                token is wrong).
             DictionaryUnavailable: if the dictionary is needed and the server has not sent it
                 within ``dictionary_within`` seconds (an old server, a fprime-gds-like peer).
         """
@@ -218,21 +233,55 @@ class RemoteGround:
             raise ConnectionError(
                 f"cannot connect to {host}:{port}: {exc or 'timed out'}"
             ) from None
+        self._where = f"{host}:{port}"
         self._stream = PacketStream(reader, writer, make_framing(self.framing_name, "ground"))
         self._stream.start()
         loop = asyncio.get_running_loop()
         self._welcome = loop.create_future()
-        self._welcome_by = loop.time() + WELCOME_WAIT
-        self._stream.send(cmdlink.encode_hello())  # before the dictionary request: answered first
+        self._challenge = loop.create_future()
         self._reader_task = loop.create_task(self._read())
-        if self._dictionary is None:
+        if self._token is not None:
             try:
-                await self._fetch_dictionary(f"{host}:{port}", dictionary_within)
+                await self._prove(self._token, within)
             except BaseException:
                 await self.close()
                 raise
+        self._welcome_by = loop.time() + WELCOME_WAIT
+        self._stream.send(cmdlink.encode_hello())  # before the dictionary request: answered first
+        try:
+            if self._dictionary is None:
+                await self._fetch_dictionary(f"{host}:{port}", dictionary_within)
+            else:  # a refusal shows now, not at the first command
+                await self._tagged(loop.time() + WELCOME_WAIT)
+        except BaseException:
+            await self.close()
+            raise
         if not self._hold:
             self.release()
+
+    async def _prove(self, token: bytes, within: float) -> None:
+        """Answer the server's Challenge with the proof of ``token``.
+
+        Raises:
+            ConnectionError: if no Challenge comes within ``within`` seconds, or the connection
+                closes first.
+        """
+        assert self._stream is not None and self._challenge is not None
+        try:
+            nonce = await asyncio.wait_for(asyncio.shield(self._challenge), within)
+        except TimeoutError:
+            raise ConnectionError(
+                f"{self._where} did not ask for the token within {within:g} s (is it 'fprimepy run "
+                "--serve' with --token-file?)"
+            ) from None
+        self._stream.send(cmdlink.encode_proof(auth.proof(token, nonce)))
+
+    def _refused(self, reason: str) -> ConnectionError:
+        if self._token is None:
+            return ConnectionError(
+                f"{self._where} asks for a token: give --token-file FILE (or set ${auth.TOKEN_ENV})"
+            )
+        return ConnectionError(f"{self._where} refused the connection: {reason}")
 
     def release(self) -> None:
         """Start delivering packets to the listeners, those held since connecting first.
@@ -245,6 +294,14 @@ class RemoteGround:
             self._dispatch(self._backlog.popleft())
 
     async def _fetch_dictionary(self, where: str, within: float) -> None:
+        try:
+            await self._fetch_dictionary_from(where, within)
+        except DictionaryUnavailable:
+            if self._refusal is not None:
+                raise self._refusal from None
+            raise
+
+    async def _fetch_dictionary_from(self, where: str, within: float) -> None:
         assert self._stream is not None
         receiver = DictionaryReceiver(random.getrandbits(32), where)
         ready: asyncio.Future[Dictionary] = asyncio.get_running_loop().create_future()
@@ -266,6 +323,15 @@ class RemoteGround:
                 self._downlink(packet)
         finally:
             self.closed.set()
+            if self._challenge is not None and not self._challenge.done():
+                self._challenge.set_exception(
+                    self._refusal or ConnectionError(f"{self._where} closed the connection")
+                )
+                self._challenge.exception()  # retrieved: nobody may be waiting for it
+            welcome = self._welcome
+            if self._refusal is not None and welcome is not None and not welcome.done():
+                welcome.set_exception(self._refusal)
+                welcome.exception()
             self._settle_welcome(False)
             ready, receiver = self._dictionary_ready, self._receiver
             if ready is not None and receiver is not None and not ready.done():
@@ -296,7 +362,12 @@ class RemoteGround:
         except cmdlink.CommandLinkError:
             self.bad_packets += 1
             return
-        if isinstance(decoded, cmdlink.Welcome):
+        if isinstance(decoded, cmdlink.Challenge):
+            if self._challenge is not None and not self._challenge.done():
+                self._challenge.set_result(decoded.nonce)
+        elif isinstance(decoded, cmdlink.Refusal):
+            self._refusal = self._refused(decoded.reason)
+        elif isinstance(decoded, cmdlink.Welcome):
             self._settle_welcome(True)
         elif isinstance(decoded, cmdlink.TaggedResponse):
             future = self._answers.pop(decoded.tag, None)

@@ -33,6 +33,11 @@ accepts ground clients such as ``fprimepy gds --connect``. Either way:
 A client that asks for the dictionary (``fprimepy cmd|gds|seq run --connect`` without
 ``--dictionary``) gets it from the server, on its connection only (:mod:`fprimepy.gds.dictlink`);
 a client that does not ask, such as fprime-gds, never sees that exchange.
+
+A server made with a ``token`` (``--serve ... --token-file FILE``) serves only the clients that
+prove they know it (:mod:`fprimepy.gds.auth`): a new connection gets a Challenge, is sent nothing
+else and has nothing it sends acted on until its Proof; a wrong one, another packet first, or none
+within :data:`~fprimepy.gds.auth.AUTH_WITHIN` seconds gets a Refusal and is disconnected.
 """
 
 from __future__ import annotations
@@ -45,7 +50,7 @@ from typing import Any, Literal, TypeVar
 
 from fprimepy.core.fw import CmdResponse, EventRecord, TlmRecord
 from fprimepy.errors import RuntimeFault
-from fprimepy.gds import cmdlink
+from fprimepy.gds import auth, cmdlink
 from fprimepy.gds.codec import event_packet, telemetry_packet
 from fprimepy.gds.dictionary import Dictionary
 from fprimepy.gds.dictlink import MAX_REQUESTS, DictionaryServer, is_dictionary_packet
@@ -85,6 +90,7 @@ class LinkStatistics:
         "dropped_packets",
         "packets_out",
         "refused",
+        "unauthenticated",
     )
 
     def __init__(self) -> None:
@@ -99,6 +105,8 @@ class LinkStatistics:
         """Peers disconnected because they let even essential packets pile up."""
         self.refused = 0
         """Packets received while stopping, and not handled."""
+        self.unauthenticated = 0
+        """Connections refused for not proving the token."""
 
 
 class PacketStream:
@@ -223,18 +231,26 @@ class PacketStream:
 class _Peer:
     """A connected ground client: its stream, its lane at the uplink gate, its dictionary asks."""
 
-    __slots__ = ("lane", "requests", "stream", "where")
+    __slots__ = ("lane", "nonce", "requests", "stream", "where")
 
     def __init__(self, stream: PacketStream, where: str, lane: Lane) -> None:
         self.stream, self.where, self.lane = stream, where, lane
         self.requests = 0
+        self.nonce: bytes | None = None
+        """The Challenge's nonce while the peer has not proven it knows the token."""
+
+
+class _Refused(Exception):
+    """A connection that did not prove it knows the token (the reason is sent to it)."""
 
 
 class GroundLink:
     """Attach a running-to-be :class:`~fprimepy.topology.Deployment` to ground systems.
 
     ``in_flight``: commands of one connection unanswered at once, at most (see the module);
-    ``output_limit``: bytes waiting for one peer beyond which its downlink is dropped.
+    ``output_limit``: bytes waiting for one peer beyond which its downlink is dropped;
+    ``token``: serve only the clients that prove they know it within ``auth_within`` seconds of
+    connecting (see the module).
     """
 
     def __init__(
@@ -246,8 +262,11 @@ class GroundLink:
         note: Callable[[str], None] | None = None,
         in_flight: int = IN_FLIGHT,
         output_limit: int = OUTPUT_LIMIT,
+        token: bytes | None = None,
+        auth_within: float = auth.AUTH_WITHIN,
     ) -> None:
         self.deployment = deployment
+        self.token, self.auth_within = token, auth_within
         self.note = note or (lambda message: None)
         self.framing_name = framing
         make_framing(framing)  # reject an unknown name now
@@ -257,6 +276,8 @@ class GroundLink:
         self._tlm_tags = RisingTimeTags()
         self.dictionary_server = DictionaryServer(self.dictionary)
         self.peers: list[PacketStream] = []
+        """The connected peers that are sent the downlink (those that proved the token)."""
+        self._unproven: set[PacketStream] = set()
         self._server: asyncio.Server | None = None
         self._connected = asyncio.Event()
         self._closing = asyncio.Event()
@@ -320,8 +341,36 @@ class GroundLink:
         """Take no more commands (the deployment is stopping); the peers stop being read."""
         self.gate.close()
 
+    def _admit(self, peer: _Peer) -> None:
+        """From now on ``peer`` is sent the downlink and may command."""
+        self._unproven.discard(peer.stream)
+        self.peers.append(peer.stream)
+        self._connected.set()
+
+    def _check_proof(self, peer: _Peer, packet: bytes) -> None:
+        """Admit ``peer`` if ``packet`` is the Proof for its Challenge.
+
+        Raises:
+            _Refused: for anything else.
+        """
+        assert self.token is not None and peer.nonce is not None
+        decoded: object = None
+        if cmdlink.is_command_link_packet(packet):
+            with contextlib.suppress(cmdlink.CommandLinkError):
+                decoded = cmdlink.decode(packet)
+        if not isinstance(decoded, cmdlink.Proof):
+            raise _Refused("this server takes commands only from clients with its token")
+        if not auth.verify(self.token, peer.nonce, decoded.mac):
+            raise _Refused("wrong token")
+        peer.nonce = None
+        self.note(f"ground link: {peer.where} proved the token")
+        self._admit(peer)
+
     async def _receive(self, peer: _Peer, packet: bytes) -> None:
         """Handle one packet from ``peer``: a command (waiting for the gate), or an exchange."""
+        if peer.nonce is not None:
+            self._check_proof(peer, packet)
+            return
         if is_dictionary_packet(packet):
             peer.requests += 1
             self._answer_dictionary(peer.stream, packet, peer.requests)
@@ -391,9 +440,23 @@ class GroundLink:
         peer = _Peer(stream, where, self.gate.lane())
         self.note(f"ground link: {where} connected")
         stream.start()
-        self.peers.append(stream)
         self.stats.connections += 1
-        self._connected.set()
+        deadline: asyncio.TimerHandle | None = None
+        if self.token is None:
+            self._admit(peer)
+        else:
+            peer.nonce = auth.new_nonce()
+            self._unproven.add(stream)
+            stream.send(cmdlink.encode_challenge(peer.nonce), essential=True)
+
+            def too_late() -> None:
+                if peer.nonce is not None:
+                    self.stats.unauthenticated += 1
+                    self.note(f"ground link: {where} refused: no proof of the token in time")
+                    stream.send(cmdlink.encode_refusal("no proof of the token in time"))
+                    stream.reader.feed_eof()  # the session ends, writing the refusal as it closes
+
+            deadline = asyncio.get_running_loop().call_later(self.auth_within, too_late)
         try:
             async with contextlib.aclosing(stream.batches()) as batches:
                 async for batch in batches:
@@ -406,8 +469,16 @@ class GroundLink:
         except GateClosed:
             # stopping: read no more, but keep writing to the peer until the link closes
             await self._closing.wait()
+        except _Refused as refused:
+            self.stats.unauthenticated += 1
+            self.note(f"ground link: {where} refused: {refused}")
+            stream.send(cmdlink.encode_refusal(str(refused)), essential=True)
         finally:
-            self.peers.remove(stream)
+            if deadline is not None:
+                deadline.cancel()
+            self._unproven.discard(stream)
+            if stream in self.peers:
+                self.peers.remove(stream)
             self.stats.discarded_bytes += stream.framing.discarded
             self.stats.dropped_packets += stream.dropped
             dropped = f"; {stream.dropped} downlink packets it did not read were dropped"
@@ -492,7 +563,7 @@ class GroundLink:
             self._server.close()
             await self._server.wait_closed()
             self._server = None
-        peers = list(self.peers)
+        peers = [*self.peers, *self._unproven]
         if peers:
             await asyncio.gather(*(peer.close(CLOSE_WITHIN) for peer in peers))
         if self.stats.refused:

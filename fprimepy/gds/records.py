@@ -14,6 +14,7 @@ name leave too little room). :func:`value_text` writes a telemetry value by its 
 
 from __future__ import annotations
 
+import abc
 import enum
 import re
 from datetime import UTC, datetime
@@ -136,12 +137,13 @@ def wrap_hanging(text: Text, width: int, indent: int) -> list[Text]:
     return [line if i == 0 else Text(" " * indent) + line for i, line in enumerate(lines)]
 
 
-class Wrapped:
+class Wrapped(abc.ABC):
     """A renderable of lines that fit the width it is rendered at (:meth:`lines`); a line that
     would not is folded by rich rather than cut."""
 
+    @abc.abstractmethod
     def lines(self, width: int) -> list[Text]:
-        raise NotImplementedError
+        """The lines of this renderable at ``width`` columns."""
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         for line in self.lines(options.max_width):

@@ -15,6 +15,7 @@ from typing import Any
 
 from fprimepy.errors import InputError, RuntimeFault
 from fprimepy.gds.address import parse_address
+from fprimepy.gds.auth import token_option
 from fprimepy.gds.dictionary import Dictionary, load_dictionary
 from fprimepy.gds.ground import LocalGround, RemoteGround
 
@@ -48,11 +49,13 @@ async def open_ground(
     virtual_time: bool = False,
     overrides: dict[str, dict[str, Any]] | None = None,
     prepare: Callable[[Any], None] | None = None,
+    token_file: str | None = None,
 ) -> AsyncIterator[Any]:
     """A running :class:`~fprimepy.gds.ground.Ground`: ``topology`` runs here, ``connect`` attaches.
 
     ``dictionary`` (a file, or one already loaded) is for ``connect``; without it the server's is
-    used. ``prepare(ground)`` is called before the deployment starts (so it sees the start-up
+    used; ``token_file`` (or ``$FPRIMEPY_TOKEN_FILE``) holds the token a server may ask for
+    (:mod:`fprimepy.gds.auth`). ``prepare(ground)`` is called before the deployment starts (so it sees the start-up
     events).
 
     Raises:
@@ -61,10 +64,12 @@ async def open_ground(
     """
     if (topology is None) == (connect is None):
         raise InputError("give a TOPOLOGY to run here, or --connect HOST:PORT, not both")
+    if connect is None and token_file is not None:
+        raise InputError("--token-file is for --connect")
     if connect is not None:
         host, port = parse_address(connect, option="--connect")
         given = dictionary if isinstance(dictionary, Dictionary) else remote_dictionary(dictionary)
-        remote = RemoteGround(given, hold=True)
+        remote = RemoteGround(given, hold=True, token=token_option(token_file))
         try:
             await remote.connect(host, port)
         except ConnectionError as exc:

@@ -36,6 +36,7 @@ from fprimepy.formats.manifest import Manifest
 from fprimepy.logic import Automaton, PlaceNames
 from fprimepy.maps import Decomposition
 from fprimepy.pipeline import mission_map
+from fprimepy.reading import YamlLoader, read_json, read_text
 from fprimepy.sim.environment import GeneratedEnvironment, generated_scenario, scenario_yaml
 from fprimepy.sim.scenario import RobotSetup, Scenario, Step
 from fprimepy.sim.vehicles import GroundVehicle, Quadrotor, Vehicle
@@ -128,7 +129,7 @@ def mission_robots(folder: Path) -> list[RobotInfo]:
     robots = []
     for entry in _manifest(folder).missions:
         path = folder / entry.name / "config" / "mission.json"
-        config = json.loads(path.read_text(encoding="utf-8"))
+        config = read_json(path, what="mission configuration")
         robots.append(
             RobotInfo(
                 entry.name,
@@ -153,7 +154,7 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
         if titles is not None and entry.title not in titles:
             continue
         config_dir = folder / entry.name / "config"
-        config = json.loads((config_dir / "mission.json").read_text(encoding="utf-8"))
+        config = read_json(config_dir / "mission.json", what="mission configuration")
         # the deployment's own copy of the specification, so that the map matches the strategy
         copy = config_dir / Path(entry.spec).name
         mission = mission_map(copy if copy.is_file() else Path(entry.spec))
@@ -351,7 +352,7 @@ def prepare(
         (out / log).unlink(missing_ok=True)
     for old in (out / "photos").glob("*.png") if (out / "photos").is_dir() else ():
         old.unlink()
-    raw = yaml.safe_load((folder / "topology.yaml").read_text(encoding="utf-8"))
+    raw = yaml.load(read_text(folder / "topology.yaml", what="topology"), Loader=YamlLoader)
     use_simulator(raw["instances"], robots)
     overrides: dict[str, dict[str, Any]] = {}
     for robot in robots:

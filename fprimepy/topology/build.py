@@ -158,8 +158,6 @@ def load_topology(path: Path | str) -> Topology:
     spec, direct, raw = load_topology_spec(path)
     source = spec.source
     folder = str(Path(source).resolve().parent)
-    if str(Path.cwd()) not in sys.path:
-        sys.path.insert(0, str(Path.cwd()))
     while folder in sys.path:  # this topology's folder first: its packages win over others'
         sys.path.remove(folder)
     sys.path.insert(0, folder)
@@ -212,8 +210,15 @@ def _resolve(instance: str, dotted: str, source: str, raw: Any) -> type[Componen
     try:
         module = importlib.import_module(module_name)
     except ImportError as exc:
+        top = Path(module_name.split(".")[0])
+        hint = (
+            "; it is in the current directory, which is searched only with -I ."
+            if top.with_suffix(".py").is_file() or (top / "__init__.py").is_file()
+            else ""
+        )
         raise InputError(
-            f"instance {instance}: unknown class {dotted!r} (cannot import {module_name}: {exc})",
+            f"instance {instance}: unknown class {dotted!r} (cannot import {module_name}: "
+            f"{exc}){hint}",
             where,
         ) from None
     cls = getattr(module, attr, None)

@@ -186,7 +186,7 @@ def test_write_automaton_picks_format_from_suffix_and_writes_atomically(tmp_path
 
 
 def test_unreadable_file_is_an_input_error(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="cannot read automaton"):
+    with pytest.raises(InputError, match="cannot read the automaton"):
         read_automaton(tmp_path / "missing.aut")
 
 
@@ -196,3 +196,11 @@ def test_region_bits_are_written_last_as_ltlmop_does() -> None:
     assert to_aut_text(shuffled).splitlines()[0] == (
         "State 0 with rank 0 -> <person:0, radio:0, bit0:0, bit1:0>"
     )
+
+
+def test_automaton_that_is_not_utf8_is_refused_at_its_position(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.aut"
+    bad.write_bytes(b"State 0 with rank 0 -> <fire:0>\n\tWith successors : \xff\n")
+    with pytest.raises(InputError, match="not UTF-8") as info:
+        read_automaton(bad, env_vars=["fire"])
+    assert str(info.value).startswith(f"{bad}:2:")

@@ -133,7 +133,7 @@ def test_params_events_and_commands_are_listed_with_ids_and_types(state: Console
     )
     assert state.execute("events signalGen") is True
     assert page(state) == (
-        "events matching 'signalGen': 3 of 32\n"
+        "events matching 'signalGen': 3 of 33\n"
         "id      event                      severity     arguments\n"
         "0x1000  signalGen.SettingsChanged  ACTIVITY_HI  frequency: F32, amplitude: F32,\n"
         "                                                type: SignalType\n"
@@ -142,7 +142,7 @@ def test_params_events_and_commands_are_listed_with_ids_and_types(state: Console
         "                                                string size 80\n"
     )
     assert state.execute("events *Fault") is True  # a glob
-    assert page(state).startswith("events matching '*Fault': 11 of 32\n")
+    assert page(state).startswith("events matching '*Fault': 11 of 33\n")
     assert state.execute("commands counter.*") is True
     assert page(state) == (
         "commands matching 'counter.*': 3 of 16\n"

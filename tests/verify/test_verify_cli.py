@@ -86,7 +86,7 @@ def test_missing_files_are_bad_input(
     game: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["verify", "--slugsin", str(game), str(tmp_path / "none.aut")]) == 2
-    assert "cannot read automaton" in capsys.readouterr().err
+    assert "cannot read the automaton" in capsys.readouterr().err
     assert main(["verify", str(tmp_path / "none.slugsin"), str(tmp_path / "none.aut")]) == 2
     assert "no such specification file" in capsys.readouterr().err
 
