@@ -5,6 +5,25 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 TEST_STAMP := $(VENV)/.installed-test
 
+# A venv and an install into it, through uv (a fast installer from PyPI, which the machine's pip
+# puts into the venv): uv downloads and unpacks in parallel, several times faster than pip on a
+# cold machine, and the venv is made without pip's own bootstrap (uv adds pip to it). Where that
+# cannot be done (no pip beside python3, or uv fails), the venv is made the usual way and pip
+# does the same install. $(1): the venv folder, $(2): what to install.
+define venv_install
+	$(PYTHON) -m venv --without-pip $(1) && \
+	  $(PYTHON) -m pip --python $(1)/bin/python install --quiet uv && \
+	  VIRTUAL_ENV=$(abspath $(1)) $(1)/bin/uv pip install --quiet pip $(2) \
+	|| { $(PYTHON) -m venv --clear $(1) && $(1)/bin/pip install --quiet --upgrade pip && \
+	     $(1)/bin/pip install --quiet $(2); }
+endef
+
+# Into the venv $(1) made by venv_install: uv if it is there, else pip.
+define add_install
+	if [ -x $(1)/bin/uv ]; then VIRTUAL_ENV=$(abspath $(1)) $(1)/bin/uv pip install --quiet $(2); \
+	else $(1)/bin/pip install --quiet $(2); fi
+endef
+
 .PHONY: demo ref test bench clean fprime-venv
 
 # F Prime's own tools (fprime-tools 3.5.0, FPP 2.2.0: the framework's requirements.txt) in a venv
@@ -15,9 +34,7 @@ FPRIME_STAMP := $(FPRIME_VENV)/.installed
 
 $(FPRIME_STAMP):
 	@if [ -f $(FPRIME_ROOT)/requirements.txt ]; then \
-	  $(PYTHON) -m venv $(FPRIME_VENV) && \
-	  $(FPRIME_VENV)/bin/pip install --quiet --upgrade pip && \
-	  $(FPRIME_VENV)/bin/pip install --quiet -r $(FPRIME_ROOT)/requirements.txt && \
+	  $(call venv_install,$(FPRIME_VENV),-r $(FPRIME_ROOT)/requirements.txt) && \
 	  touch $(FPRIME_STAMP); \
 	else \
 	  echo "no F Prime at $(FPRIME_ROOT) (set FPRIME_ROOT): the C++ build tests will skip"; \
@@ -27,12 +44,11 @@ fprime-venv: $(FPRIME_STAMP)
 
 # the demo needs the project only; the test extras (fprime-gds, mypy, omega, ...) come with `make test`
 $(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet -e .
+	$(call venv_install,$(VENV),-e .)
 	touch $(STAMP)
 
 $(TEST_STAMP): $(STAMP)
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(call add_install,$(VENV),-e '.[test]')
 	touch $(TEST_STAMP)
 
 demo: $(STAMP)

@@ -211,33 +211,28 @@ def cli_events(text: str) -> list[Seen]:
     return found
 
 
-@pytest.mark.skipif(
-    not HAVE_GDS, reason="fprime-gds is not installed (pip install fprime-gds==4.4.1)"
-)
-@pytest.mark.parametrize("name", sorted(MISSIONS))
-def test_c_fprime_gds_decodes_the_same_events(
-    name: str,
-    played: Callable[[str], tuple[Path, list[dict[str, object]]]],
-    tmp_path: Path,
-) -> None:
-    topology, expected = played(name)
-    dictionary = tmp_path / "dict.json"
-    assert main(["dict", str(topology), "-o", str(dictionary)]) == 0
-    zmq = ["--zmq-transport", f"ipc://{tmp_path}/zin", f"ipc://{tmp_path}/zout"]
+def _through_fprime_gds(
+    folder: Path, topology: Path, dictionary: Path, subscribe: float, count: int
+) -> str:
+    """Run ``topology`` against a fprime-gds of its own and return what ``fprime-cli events``
+    printed, once it has printed ``count`` events or 30 s after the run (``subscribe``: the
+    seconds fprime-cli is given to subscribe before the run starts)."""
+    folder.mkdir()
+    zmq = ["--zmq-transport", f"ipc://{folder}/zin", f"ipc://{folder}/zout"]
     port = free_port()
-    gds = _gds(tmp_path, port, dictionary, zmq)
-    out = (tmp_path / "cli.out").open("w")
+    gds = _gds(folder, port, dictionary, zmq)
+    out = (folder / "cli.out").open("w")
     cli: subprocess.Popen[bytes] | None = None
     try:
         time.sleep(3)  # the GDS starts its middleware, comm and plugin processes
         cli = subprocess.Popen(
             [str(BIN / "fprime-cli"), "events", "--dictionary", str(dictionary), *zmq],
-            cwd=tmp_path,
+            cwd=folder,
             stdout=out,
             stderr=subprocess.STDOUT,
             start_new_session=True,
         )
-        time.sleep(6)  # fprime-cli subscribes; it has no readiness signal
+        time.sleep(subscribe)  # fprime-cli subscribes; it has no readiness signal
         done = subprocess.run(
             _fprimepy(
                 "run",
@@ -257,7 +252,7 @@ def test_c_fprime_gds_decodes_the_same_events(
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:
             out.flush()
-            if len(cli_events((tmp_path / "cli.out").read_text())) >= len(expected):
+            if len(cli_events((folder / "cli.out").read_text())) >= count:
                 break
             time.sleep(0.5)
     finally:
@@ -265,8 +260,32 @@ def test_c_fprime_gds_decodes_the_same_events(
             stop_process_group(cli)
         stop_process_group(gds)
         out.close()
-    text = (tmp_path / "cli.out").read_text()
-    assert cli_events(text) == seen(expected), text[-3000:]
+    return (folder / "cli.out").read_text()
+
+
+@pytest.mark.skipif(
+    not HAVE_GDS, reason="fprime-gds is not installed (pip install fprime-gds==4.4.1)"
+)
+@pytest.mark.parametrize("name", sorted(MISSIONS))
+def test_c_fprime_gds_decodes_the_same_events(
+    name: str,
+    played: Callable[[str], tuple[Path, list[dict[str, object]]]],
+    tmp_path: Path,
+) -> None:
+    topology, expected = played(name)
+    dictionary = tmp_path / "dict.json"
+    assert main(["dict", str(topology), "-o", str(dictionary)]) == 0
+    want = seen(expected)
+    for attempt, subscribe in enumerate((6.0, 15.0)):
+        text = _through_fprime_gds(
+            tmp_path / f"try{attempt}", topology, dictionary, subscribe, len(want)
+        )
+        got = cli_events(text)
+        if got == want or want[len(want) - len(got) :] != got:
+            break
+        # only the first events are missing: fprime-cli, which has no readiness signal, was not
+        # subscribed yet when the run began (a loaded machine); once more, waiting longer
+    assert got == want, text[-3000:]
     today = time.strftime("%Y-%m-%d")
     transitions = [line for line in text.splitlines() if "Executor.SHOW_TRANSITION" in line]
     assert transitions and all(line.startswith(today) for line in transitions)

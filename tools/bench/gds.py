@@ -1,16 +1,26 @@
 """Benchmark: events carried from a deployment over the ground link to a console-side client.
 
+    .venv/bin/python tools/bench/gds.py [--reps N] [-n EVENTS] [--limit S]
+
 The deployment (``topologies/ref.yaml``, its clock stopped so nothing else runs) serves the ground
 link on 127.0.0.1. A console-side client (a :class:`~fprimepy.gds.ground.RemoteGround`, in its own
 process as ``fprimepy gds --connect`` is) connects over loopback TCP, deframes and decodes every
 event and renders it as the console does: rich, each batch that arrives in one repaint, to a null
-console. ``N`` events are emitted by the dispatcher's ``NoOpReceived``; the run ends when all have
-arrived (or after ``--limit`` seconds: the rest count as lost).
+console. ``N`` events (default 20,000) are emitted by the dispatcher's ``NoOpReceived``; a run
+ends when all have arrived (or after ``--limit`` seconds: the rest count as lost).
 
-For comparison (same process, same clock): the events rendered in-process without the link, and
-the link with the client in the deployment's own process and event loop.
+Baseline (same process, same clock, same renderer): the events rendered in-process without the
+link (event logger -> subscriber -> rich), i.e. what the console costs anyway. Figures (events
+per second, ``ratio`` = ours / baseline of the medians over ``--reps`` interleaved repetitions;
+above 1 is faster, so the ratio is the share of the console's own rate the link keeps; the
+issue states no target):
 
-Last line: ``{"bench": "gds", "events_per_s": E, "lost": L}`` (the client in its own process).
+* ``events_per_s``: ours = the link with the client in its own process;
+* ``same_process_events_per_s``: ours = the link with the client in the deployment's own
+  process and event loop (its baseline is the same repetition's in-process run).
+
+The last line is the JSON summary; ``events_per_s`` (ours, own process) and ``lost`` (the most
+events lost in one own-process run) stay top-level keys.
 """
 
 from __future__ import annotations
@@ -24,20 +34,23 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from harness import ROOT, Load, add_reps_argument, compare, print_summary
+
 sys.path.insert(0, str(ROOT))
 
-from rich.console import Console  # noqa: E402
-from rich.text import Text  # noqa: E402
+from rich.console import Console
+from rich.text import Text
 
-from fprimepy import EventRecord, VirtualClock  # noqa: E402
-from fprimepy.gds.dictionary import Dictionary  # noqa: E402
-from fprimepy.gds.ground import RemoteGround  # noqa: E402
-from fprimepy.gds.link import GroundLink  # noqa: E402
-from fprimepy.gds.records import event_text  # noqa: E402
-from fprimepy.topology import Deployment, load_topology  # noqa: E402
+from fprimepy import EventRecord, VirtualClock
+from fprimepy.gds.dictionary import Dictionary
+from fprimepy.gds.ground import RemoteGround
+from fprimepy.gds.link import GroundLink
+from fprimepy.gds.records import event_text
+from fprimepy.topology import Deployment, load_topology
 
 TOPOLOGY = ROOT / "topologies" / "ref.yaml"
 BATCH = 500
@@ -186,27 +199,61 @@ async def baseline(n: int, folder: str) -> float:
     return n / max(1e-9, renderer.last - t0)
 
 
+class Rate:
+    """One side's runs: calling it measures afresh; :meth:`latest` reads the last measurement."""
+
+    def __init__(self, run: Callable[[], tuple[float, int]]) -> None:
+        self.run = run
+        self.rates: list[float] = []
+        self.lost: list[int] = []
+
+    def __call__(self) -> float:
+        rate, lost = self.run()
+        self.rates.append(rate)
+        self.lost.append(lost)
+        return rate
+
+    def latest(self) -> float:
+        return self.rates[-1]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
-    parser.add_argument("-n", "--events", type=int, default=50_000)
+    add_reps_argument(parser)
+    parser.add_argument("-n", "--events", type=int, default=20_000)
     parser.add_argument("--limit", type=float, default=60.0, help="seconds to wait for the events")
     parser.add_argument("--client", type=int, default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.client is not None:
         asyncio.run(_client(args.client, args.events, args.limit))
         return
+    load_start = Load.now()
+    n, limit = args.events, args.limit
     with tempfile.TemporaryDirectory() as folder:
-        direct = asyncio.run(baseline(args.events, folder))
-        joint, joint_lost = asyncio.run(same_process(args.events, folder, args.limit))
-        rate, lost = asyncio.run(separate_process(args.events, folder, args.limit))
-    print(f"events: {args.events}")
-    print(f"baseline, rendered in-process without the link: {direct:,.0f} events/s")
-    print(
-        f"link, client in the same process and loop:      {joint:,.0f} events/s, lost {joint_lost}"
+        direct = Rate(lambda: (asyncio.run(baseline(n, folder)), 0))
+        own = Rate(lambda: asyncio.run(separate_process(n, folder, limit)))
+        joint = Rate(lambda: asyncio.run(same_process(n, folder, limit)))
+        comparisons = compare(
+            {
+                "events_per_s": ("events/s", direct, own),
+                "same_process_events_per_s": ("events/s", direct.latest, joint),
+            },
+            args.reps,
+            progress=lambda line: print(line, flush=True),
+        )
+    print(f"events per run: {n}")
+    print(f"lost, client in its own process:     {own.lost}")
+    print(f"lost, client in the same process:    {joint.lost}")
+    print_summary(
+        "gds",
+        comparisons,
+        load_start,
+        args.reps,
+        events_per_s=round(comparisons["events_per_s"].ours),
+        lost=max(own.lost),
+        lost_runs={"own_process": own.lost, "same_process": joint.lost},
+        events=n,
     )
-    print(f"link, client in its own process:                {rate:,.0f} events/s, lost {lost}")
-    print(f"link (own process) / baseline: {rate / direct:.2f}")
-    print(json.dumps({"bench": "gds", "events_per_s": round(rate), "lost": lost}))
 
 
 if __name__ == "__main__":

@@ -1,14 +1,26 @@
-"""Benchmark of the runtime's ports, against baselines measured in the same run.
+"""Benchmark of the runtime's ports, each figure against a bare-asyncio baseline in the same run.
 
-Prints three results and, as its last line, one JSON object:
+    .venv/bin/python tools/bench/ports.py [--reps N] [--messages N] [--calls N] [--instances N]
 
-* ``async_ratio``: messages per second through an async port between two active components,
-  divided by the messages per second of a bare ``asyncio.Queue`` producer/consumer pair (target >= 0.5);
-* ``sync_overhead``: time of a sync port call divided by a direct method call (target <= 3);
-* ``start_1000_s``: seconds to load, check and start a topology of 1,000 instances and 3,000
-  connections (target < 2).
+Figures (``harness.compare``: ``--reps`` interleaved repetitions, medians, ``ratio`` = ours /
+baseline):
 
-Run: ``python tools/bench/ports.py [--messages N]``.
+* ``async_msgs_per_s``: messages per second through an async port from one active component to
+  another (batches of 100, the consumer's queue blocks when full), against a bare
+  ``asyncio.Queue`` producer/consumer pair of the same capacity (target ratio >= 0.5);
+* ``sync_call_ns``: nanoseconds per sync port call (output port -> the target's handler), against
+  a direct call of the same bound method (best of 5 loops on each side; target ratio <= 3);
+* ``start_1000_s``: seconds to load the YAML topology of 1,000 active instances and 3,000
+  connections, check it and start it (every instance's task running), against creating 1,000
+  ``asyncio.Queue`` s (size 8), wiring 3,000 references between them and starting 1,000 tasks
+  in an ``asyncio.TaskGroup`` that each wait on their queue (target ours < 2 s; the baseline is
+  the floor: no YAML, no checks, no framework);
+* ``stop_1000_s``: seconds to stop the same deployment (queues drained, tasks ended, hooks run),
+  against putting a stop sentinel on every bare queue and leaving the TaskGroup (the same runs
+  as ``start_1000_s``).
+
+With ``--instances N`` the last two are ``start_N_s`` and ``stop_N_s``. The last line is the JSON
+summary; ``async_ratio``, ``sync_overhead`` and ``start_1000_s`` (ours) stay top-level keys.
 """
 
 from __future__ import annotations
@@ -16,18 +28,20 @@ from __future__ import annotations
 import argparse
 import asyncio
 import gc
-import json
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from harness import ROOT, Load, add_reps_argument, compare, print_summary
+
 sys.path.insert(0, str(ROOT))
 
-from fprimepy import ActiveComponent, PassiveComponent, Port, async_input, output, sync_input  # noqa: E402
-from fprimepy.topology import Deployment, load_topology  # noqa: E402
+from fprimepy import ActiveComponent, PassiveComponent, Port, async_input, output, sync_input
+from fprimepy.topology import Deployment, load_topology
 
 BATCH = 100
 CAPACITY = 1000
@@ -126,7 +140,8 @@ async def queue_rate(n: int) -> float:
     return n / elapsed
 
 
-def sync_overhead(n: int) -> float:
+def sync_calls(n: int) -> tuple[Callable[[], float], Callable[[], float]]:
+    """Nanoseconds per call, best of 5 loops of ``n``: (a direct method call, a sync port call)."""
     caller, target = Caller("caller"), Target("target")
     caller.connect_output("out", 0, target.input_callable("take"))
 
@@ -144,9 +159,10 @@ def sync_overhead(n: int) -> float:
             take(0, i)
         return time.perf_counter() - start
 
-    ports = min(via_port() for _ in range(5))
-    calls = min(direct() for _ in range(5))
-    return ports / calls
+    def best(loop: Callable[[], float]) -> Callable[[], float]:
+        return lambda: min(loop() for _ in range(5)) / n * 1e9
+
+    return best(direct), best(via_port)
 
 
 BIG_COMPONENT = """
@@ -167,8 +183,10 @@ class Node(ActiveComponent):
         self.received += 1
 """
 
+FANOUT = 3
 
-def write_big_topology(folder: Path, instances: int = 1000, fanout: int = 3) -> Path:
+
+def write_big_topology(folder: Path, instances: int = 1000, fanout: int = FANOUT) -> Path:
     (folder / "bench_nodes.py").write_text(BIG_COMPONENT)
     lines = ["topology: Big", "instances:"]
     for i in range(instances):
@@ -184,41 +202,106 @@ def write_big_topology(folder: Path, instances: int = 1000, fanout: int = 3) -> 
     return path
 
 
-async def start_big(path: Path) -> float:
+async def start_big(path: Path, instances: int) -> tuple[float, float]:
+    """Ours: (seconds to load, check and start the topology, seconds to stop it)."""
     start = time.perf_counter()
     topology = load_topology(path)
     deployment = Deployment(topology)
     async with deployment.running():
-        elapsed = time.perf_counter() - start
+        started = time.perf_counter()
+    stopped = time.perf_counter()
     direct = sum(1 for c in topology.connections if c.origin == "direct")
-    assert len(topology.spec.instances) == 1000 and direct == 3000, (
+    assert len(topology.spec.instances) == instances and direct == FANOUT * instances, (
         len(topology.spec.instances),
         direct,
     )
-    return elapsed
+    return started - start, stopped - started
+
+
+async def bare_big(instances: int, fanout: int = FANOUT) -> tuple[float, float]:
+    """The floor: (seconds to create, wire and start bare queues and tasks, seconds to stop)."""
+    loop = asyncio.get_running_loop()
+    received = [0] * instances
+
+    async def node(i: int, inbox: asyncio.Queue[int | None], ready: asyncio.Future[None]) -> None:
+        ready.set_result(None)
+        while await inbox.get() is not None:
+            received[i] += 1
+
+    start = time.perf_counter()
+    queues: list[asyncio.Queue[int | None]] = [asyncio.Queue(maxsize=8) for _ in range(instances)]
+    outs = [[queues[(i + k + 1) % instances] for k in range(fanout)] for i in range(instances)]
+    ready = [loop.create_future() for _ in range(instances)]
+    async with asyncio.TaskGroup() as group:
+        for i in range(instances):
+            group.create_task(node(i, queues[i], ready[i]))
+        await asyncio.gather(*ready)
+        started = time.perf_counter()
+        for inbox in queues:
+            inbox.put_nowait(None)
+    stopped = time.perf_counter()
+    assert sum(map(len, outs)) == fanout * instances
+    return started - start, stopped - started
+
+
+class Phases:
+    """One side's start-and-stop runs: :meth:`start` runs afresh, :meth:`stop` reads that run."""
+
+    def __init__(self, run: Callable[[], tuple[float, float]]) -> None:
+        self.run = run
+        self.last = (0.0, 0.0)
+
+    def start(self) -> float:
+        gc.collect()
+        self.last = self.run()
+        return self.last[0]
+
+    def stop(self) -> float:
+        return self.last[1]
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--messages", type=int, default=200_000)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
+    add_reps_argument(parser)
+    parser.add_argument("--messages", type=int, default=200_000, help="per async-port run")
+    parser.add_argument("--calls", type=int, default=1_000_000, help="per sync-call loop")
+    parser.add_argument("--instances", type=int, default=1000, help="of the big topology")
     args = parser.parse_args()
-    gc.collect()
-    ours = max(asyncio.run(ports_rate(args.messages)) for _ in range(3))
-    bare = max(asyncio.run(queue_rate(args.messages)) for _ in range(3))
-    overhead = sync_overhead(1_000_000)
+    load_start = Load.now()
+    n = args.instances
+    direct, via_port = sync_calls(args.calls)
     with tempfile.TemporaryDirectory() as tmp:
-        path = write_big_topology(Path(tmp))
-        start_s = min(asyncio.run(start_big(path)) for _ in range(3))
-    print(f"async port:      {ours:,.0f} msg/s; bare asyncio.Queue: {bare:,.0f} msg/s")
-    print(f"sync port call:  {overhead:.2f} x a direct method call")
-    print(f"1,000 instances: loaded, checked and started in {start_s:.2f} s")
-    result = {
-        "bench": "ports",
-        "async_ratio": round(ours / bare, 3),
-        "sync_overhead": round(overhead, 3),
-        "start_1000_s": round(start_s, 3),
-    }
-    print(json.dumps(result))
+        path = write_big_topology(Path(tmp), n)
+        ours = Phases(lambda: asyncio.run(start_big(path, n)))
+        bare = Phases(lambda: asyncio.run(bare_big(n)))
+        gc.collect()
+        comparisons = compare(
+            {
+                "async_msgs_per_s": (
+                    "msg/s",
+                    lambda: asyncio.run(queue_rate(args.messages)),
+                    lambda: asyncio.run(ports_rate(args.messages)),
+                ),
+                "sync_call_ns": ("ns", direct, via_port),
+                f"start_{n}_s": ("s", bare.start, ours.start),
+                f"stop_{n}_s": ("s", bare.stop, ours.stop),
+            },
+            args.reps,
+            progress=lambda line: print(line, flush=True),
+        )
+    start_figure = comparisons[f"start_{n}_s"]
+    print_summary(
+        "ports",
+        comparisons,
+        load_start,
+        args.reps,
+        async_ratio=round(comparisons["async_msgs_per_s"].ratio or 0.0, 3),
+        sync_overhead=round(comparisons["sync_call_ns"].ratio or 0.0, 3),
+        **{f"start_{n}_s": round(start_figure.ours, 3)},
+        messages=args.messages,
+        calls=args.calls,
+        instances=n,
+    )
 
 
 if __name__ == "__main__":
