@@ -20,6 +20,7 @@ Message layouts (after the version byte)::
 from __future__ import annotations
 
 import enum
+import functools
 import struct
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -36,10 +37,12 @@ __all__ = (
     "WireError",
     "decode_any",
     "decode_batch",
+    "decode_batch_header",
     "decode_reply",
     "decode_request",
     "encode_any",
     "encode_batch",
+    "encode_framed_batch",
     "encode_reply_error",
     "encode_reply_ok",
     "encode_request",
@@ -309,7 +312,17 @@ class PortCodec:
         self.port_type = port_type
         self.names = tuple(n for n, _ in port_type.arguments())
         self._args = tuple(_codec_of(a) for _, a in port_type.arguments())
-        self._plain = _plain_struct(port_type.arguments())
+        plain = self._plain = _plain_struct(port_type.arguments())
+        # the fast paths of one-way batches (all arguments plain numbers): a message with its
+        # U32 length in one pack; every message of a batch in one unpack
+        self._framed: struct.Struct | None = None
+        self._records: struct.Struct | None = None
+        self._lengths: struct.Struct | None = None
+        if plain is not None:
+            fmt = plain.format[1:]
+            self._framed = struct.Struct(">I" + fmt)
+            self._records = struct.Struct(">4x" + fmt)
+            self._lengths = struct.Struct(f">I{plain.size}x")
         returns = port_type.__port_returns__
         self.returns = returns
         self._result = _codec_of(returns) if returns is not None else (encode_any, decode_any)
@@ -325,6 +338,44 @@ class PortCodec:
             except struct.error as exc:
                 raise ValueError(f"port {self.port_type.__name__}: {exc}") from None
         return b"".join(enc(v) for (enc, _), v in zip(self._args, args, strict=True))
+
+    @property
+    def framed_packer(self) -> Callable[..., bytes] | None:
+        """For a port whose arguments are all plain numbers, a C-level callable that packs the
+        arguments (``packer(*args)``) into the same bytes as :meth:`encode_framed`, raising
+        ``struct.error`` where :meth:`encode_framed` would raise (call it then for the error);
+        ``None`` for other ports."""
+        framed = self._framed
+        if framed is None:
+            return None
+        return functools.partial(framed.pack, framed.size - 4)
+
+    def encode_framed(self, args: tuple[Any, ...]) -> bytes:
+        """One message of a one-way batch: ``U32 length`` + :meth:`encode_args` (see
+        :func:`encode_framed_batch`)."""
+        framed = self._framed
+        if framed is not None and len(args) == len(self._args):
+            try:
+                return framed.pack(framed.size - 4, *args)
+            except struct.error:
+                pass  # encode_args raises the error
+        body = self.encode_args(args)
+        return _U32.pack(len(body)) + body
+
+    def decode_batch_args(self, data: bytes) -> list[tuple[Any, ...]] | None:
+        """The arguments of every message of a one-way batch, at once: for a port whose arguments
+        are all plain numbers when every message has exactly their size; ``None`` otherwise (then
+        :func:`decode_batch`, and :meth:`decode_args` for each body). The header is not read
+        (:func:`decode_batch_header`)."""
+        records = self._records
+        if records is None or self._lengths is None:
+            return None
+        view = memoryview(data)[_HEADER.size :]
+        if len(view) % records.size:
+            return None
+        if view and set(self._lengths.iter_unpack(view)) != {(records.size - 4,)}:
+            return None
+        return list(records.iter_unpack(view))
 
     def decode_args(self, data: bytes, offset: int = 0) -> tuple[Any, ...]:
         plain = self._plain
@@ -377,6 +428,18 @@ def encode_batch(epoch: int, first_seq: int, bodies: list[bytes]) -> bytes:
         parts.append(_U32.pack(len(body)))
         parts.append(body)
     return b"".join(parts)
+
+
+def encode_framed_batch(epoch: int, first_seq: int, framed: list[bytes]) -> bytes:
+    """:func:`encode_batch` of messages already framed by :meth:`PortCodec.encode_framed`."""
+    return _HEADER.pack(WIRE_VERSION, epoch, first_seq) + b"".join(framed)
+
+
+def decode_batch_header(data: bytes) -> tuple[int, int]:
+    """The sender's epoch and the first message's sequence number of a one-way batch."""
+    _check_version(data)
+    _, epoch, first = _unpack(_HEADER, data, 0)
+    return epoch, first
 
 
 def decode_batch(data: bytes) -> OneWayBatch:

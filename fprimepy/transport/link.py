@@ -45,6 +45,7 @@ from __future__ import annotations
 import asyncio
 import enum
 import secrets
+import struct
 import time as _time
 import weakref
 from collections import deque
@@ -60,9 +61,10 @@ from fprimepy.transport.codec import (
     PortCodec,
     WireError,
     decode_batch,
+    decode_batch_header,
     decode_reply,
     decode_request,
-    encode_batch,
+    encode_framed_batch,
     encode_reply_error,
     encode_reply_ok,
     encode_request,
@@ -160,7 +162,9 @@ class OneWayProxy:
     """Stands in for a remote input: each call is published (or held while the peer is away).
 
     Calls made in one turn of the event loop leave together, as one Zenoh publication (at most
-    :data:`BATCH` messages), so a burst costs one network message, not one per call.
+    :data:`BATCH` messages), so a burst costs one network message, not one per call. Messages are
+    framed (:meth:`PortCodec.encode_framed`) when called, so ``pending`` and ``held`` hold framed
+    messages.
     """
 
     def __init__(
@@ -177,6 +181,7 @@ class OneWayProxy:
         self.policy = policy
         self.key = _key(link.prefix, "msg", c)
         self.echo = echo
+        self._pack = codec.framed_packer
         self.publisher: Any = None
         self.seq = 0
         self.sent = 0
@@ -188,7 +193,14 @@ class OneWayProxy:
     def __call__(self, *args: Any) -> None:
         if self.echo is not None:
             self.echo(args[0])
-        body = self.codec.encode_args(args)
+        pack = self._pack
+        if pack is None:
+            body = self.codec.encode_framed(args)
+        else:
+            try:
+                body = pack(*args)
+            except struct.error:
+                body = self.codec.encode_framed(args)  # raises the codec's error
         pending = self.pending
         if self.publisher is None or not self.link.present.get(self.peer, False):
             self.send_pending()  # holds (or drops) what is pending, so the order stays
@@ -224,7 +236,7 @@ class OneWayProxy:
     def _put(self, bodies: list[bytes]) -> None:
         first = self.seq + 1
         self.seq += len(bodies)
-        self.publisher.put(encode_batch(self.link.epoch, first, bodies))
+        self.publisher.put(encode_framed_batch(self.link.epoch, first, bodies))
         self.sent += len(bodies)
 
     def flush(self) -> int:
@@ -598,27 +610,33 @@ class NodeLink:
     def _arrive(
         self, name: str, codec: PortCodec, target: Callable[..., Any], payload: bytes
     ) -> None:
+        # plain-number arguments: every message decoded at once; otherwise body by body
+        decode: Callable[[bytes], tuple[Any, ...]] | None = None
+        messages: list[Any] | None
         try:
-            batch = decode_batch(payload)
+            epoch, first_seq = decode_batch_header(payload)
+            messages = codec.decode_batch_args(payload)
+            if messages is None:
+                messages, decode = decode_batch(payload).bodies, codec.decode_args
         except WireError as exc:
             self._report("DELIVERY_FAULT", name, f"undecodable message: {exc}")
             return
-        bodies = batch.bodies
+        count = len(messages)
         last = self._last_seq.get(name)
-        if last is not None and last[0] == batch.epoch:
-            skip = last[1] + 1 - batch.first_seq
+        if last is not None and last[0] == epoch:
+            skip = last[1] + 1 - first_seq
             if skip > 0:
-                bodies = bodies[skip:]  # duplicates
+                messages = messages[skip:]  # duplicates
             elif skip < 0 and self.monitor is not None:
                 self.monitor.MESSAGES_LOST(self.node, -skip, name[:120])
-        if not bodies:
+        if not messages:
             return
-        self._last_seq[name] = (batch.epoch, batch.first_seq + len(batch.bodies) - 1)
-        self.received += len(bodies)
-        decode = codec.decode_args
-        for body in bodies:
+        self._last_seq[name] = (epoch, first_seq + count - 1)
+        self.received += len(messages)
+        message: Any  # a tuple of arguments, or a body to decode
+        for message in messages:
             try:
-                target(*decode(body))
+                target(*(message if decode is None else decode(message)))
             except QueueFullError as exc:
                 self.rejected += 1
                 self._report("QUEUE_FULL_ON_ARRIVAL", name, str(exc))

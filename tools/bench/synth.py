@@ -1,29 +1,72 @@
-"""Benchmark: fprimepy's GR(1) engine against omega's, on every game of the corpus.
+"""Benchmark: fprimepy's GR(1) engine against omega's, game by game, on the corpus.
 
     .venv/bin/python tools/bench/synth.py [--games PATTERN] [--reps N] [--timeout S]
 
-Each (game, tool, repetition) runs in its own process, one at a time, round robin (fprimepy, then
-omega, for each game), so every ratio compares runs made back to back on the same machine.
+Each (game, tool, repetition) runs in its own process, one at a time, round robin: for each
+repetition every game in turn, fprimepy then omega on even repetitions, omega then fprimepy on odd
+ones (``--reps``, default and minimum 3), so each ratio compares runs made back to back on the
+same machine, and a drift of its speed hits both sides alike. A ratio is always ours / omega of
+the medians: below 1 is faster.
 
-* fprimepy: ``read_slugsin`` -> ``solve`` (``solve_s`` = the fixpoint, BDD build excluded) ->
-  ``Solution.strategy()`` (``strategy_s`` = symbolic strategy + explicit automaton; ``states``).
-  Explicit strategies are capped at ``--max-states`` states and ``--strategy-seconds`` of
-  enumeration: past the cap (GenBuf 10/20, AMBA 2-3, whose explicit strategies explode in slugs
-  and omega too) ``states`` and ``strategy_s`` are null and the row's ``notes`` say so.
-* omega 0.4.0 (``omega.games.gr1``, same dd.cudd): the JSON game's BDDs built with the same
-  formula builder into an ``omega.symbolic.temporal.Automaton`` (``qinit = '\\A \\E'``,
-  ``moore = False``, ``plus_one = False``: slugs's semantics, as in ``reference/synthesis.md``);
-  ``omega_solve_s`` = ``solve_streett_game`` + ``is_realizable``.
+What is timed (BDD construction excluded on both sides: each builds the same JSON game with the
+same formula builder, fprimepy into its own manager, omega into an ``omega.symbolic.temporal.
+Automaton`` on dd.cudd with ``qinit = '\\A \\E'``, ``moore = False``, ``plus_one = False``: slugs's
+semantics, as in ``reference/synthesis.md``):
 
-The LAST line printed is the JSON summary
-``{"bench": "synth", "results": [{"game", "realizable", "solve_s", "strategy_s", "states",
-"omega_solve_s", ...}, ...]}`` (medians over the repetitions).
+* ``solve`` (every game; ``solve_s``, ``omega_solve_s``, ``ratio``): the fixpoint and the verdict.
+  fprimepy: ``solve(game, early_exit=False)``, its ``stats.solve_s``. Early exit is turned OFF for
+  the comparison: by default fprimepy stops as soon as ``Z`` loses an initial state, which on an
+  unrealizable game skips most of the fixpoint that omega always computes; without it both compute
+  the whole ``nu Z`` (on a realizable game the option changes nothing). The default's time is
+  shown beside, as ``early_exit_s``, for unrealizable games; it is not compared. omega:
+  ``gr1.solve_streett_game`` + ``gr1.is_realizable``.
+* ``strategy`` (realizable games where both finish; ``strategy_s``, ``omega_strategy_s``,
+  ``strategy_ratio``): the symbolic strategy from the fixpoint's iterates. fprimepy:
+  ``Solution.symbolic_strategy()`` (per goal, slugs's first-match cases ``(when, target)``, the
+  form its controllers and its explicit enumeration use); omega: ``gr1.make_streett_transducer``
+  (one relation with a goal counter, and its initial condition). Both are each tool's own complete
+  symbolic strategy, but omega's is one relation and fprimepy's cases are lighter, so:
+* ``relation`` (same games; ``strategy_relation_s`` = ``strategy_s`` + ``relation_s``,
+  ``relation_ratio``): fprimepy's cases and then its relations, one per goal within both players'
+  safety (``SymbolicStrategy.moves``, what a dump writes), the artifact closest to omega's
+  transducer, against the same omega transducer.
+* fprimepy's explicit strategy (first repetition only, no omega counterpart; ``states``,
+  ``explicit_s``): ``Solution.strategy()`` as fprimepy computes it, capped at ``--max-states``
+  states and ``--strategy-seconds`` of enumeration: past the cap (GenBuf, AMBA 2-3, whose explicit
+  strategies explode in slugs and omega too) ``states`` is null and the row's notes say so.
+* slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
+  as a whole process (parsing and BDD build included, so a little in slugs's disfavour), against
+  fprimepy's ``build_s + solve_s``; in the round robin after omega.
+
+Headlines: ``solve_ratio_geomean``, the geometric mean of the per-game solve ratios (each game
+counts alike, however long it runs), ``strategy_ratio_geomean`` and ``relation_ratio_geomean``.
+Target: each below 1 (fprimepy faster than omega on the same BDD library).
+
+The default games are a representative subset that keeps a default run within a few minutes on a
+2-core machine (about 3 minutes): every family (AMBA 1, GenBuf 5 and 10, the grids 4x4, 8x8,
+16x16, and the unrealizable grid), without AMBA 2-3 and GenBuf 20. There, one omega process of
+AMBA 3 took 66 s to solve and 324 s for its transducer, and fprimepy's explicit enumeration of
+GenBuf 20 overran its 20 s budget to 123 s, so three repetitions of the whole corpus take well
+over half an hour. ``--games '*'`` runs it all (with a larger ``--timeout`` for AMBA 3's
+transducer: a process past the timeout keeps what it printed, and its row says so).
+
+The LAST line printed is the JSON summary (``harness.print_summary``)::
+
+    {"bench": "synth", "reps": 3, "load": {...}, "figures": {"solve/GAME": {"baseline": omega,
+     "ours": fprimepy, "ratio": .., ...}, "strategy/GAME": {...}}, "solve_ratio_geomean": G,
+     "strategy_ratio_geomean": S, "relation_ratio_geomean": R, "results": [{"game",
+     "realizable", "solve_s", "omega_solve_s", "ratio", "states", "strategy_s",
+     "omega_strategy_s", "strategy_ratio", ...}, ...]}
 """
 
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
+import math
+import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -32,28 +75,60 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+HERE = Path(__file__).resolve().parent
+for extra in (str(ROOT), str(HERE)):
+    if extra not in sys.path:
+        sys.path.insert(0, extra)
+
+from harness import Comparison, Load, add_reps_argument, print_summary  # noqa: E402
 
 from tests.shared import shared_path, where  # noqa: E402
 
 CORPUS = shared_path("corpus", "gr1")
 
+DEFAULT_GAMES = (
+    "amba_ahb_realizable_amba_ahb_1",
+    "gen_buf_realizable_5_genbuf",
+    "gen_buf_realizable_10_genbuf",
+    "grid_4x4_k2",
+    "grid_4x4_k2_unreal",
+    "grid_8x8_k2",
+    "grid_16x16_k2",
+)
+"""The default subset (see the module's docstring); ``--games '*'`` for every game."""
 
-def _worker_fprimepy(name: str, max_states: int, max_seconds: float) -> None:
+TOOLS = ("fprimepy", "omega")
+
+
+# ------------------------------------------------------------------ workers (one process each)
+def _emit(**row: Any) -> None:
+    print(json.dumps(row), flush=True)
+
+
+def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_seconds: float) -> None:
     from fprimepy.synth import read_slugsin, solve
 
     game = read_slugsin(CORPUS / f"{name}.slugsin")
-    solution = solve(game)
-    row: dict[str, Any] = {
-        "realizable": solution.realizable,
-        "solve_s": solution.stats.solve_s,
-        "build_s": solution.stats.build_s,
-        "backend": solution.backend,
-        "rounds": solution.stats.rounds,
-        "cpre_calls": solution.stats.cpre_calls,
-    }
-    print(json.dumps(row), flush=True)
+    solution = solve(game, early_exit=False)
+    _emit(
+        realizable=solution.realizable,
+        solve_s=solution.stats.solve_s,
+        build_s=solution.stats.build_s,
+        backend=solution.backend,
+        rounds=solution.stats.rounds,
+        cpre_calls=solution.stats.cpre_calls,
+    )
     if not solution.realizable:
+        default = solve(game)  # early exit on, as fprimepy runs by default
+        _emit(early_exit_s=default.stats.solve_s, early_exit=default.stats.early_exit)
+        return
+    start = time.perf_counter()
+    strategy = solution.symbolic_strategy()
+    _emit(strategy_s=time.perf_counter() - start)
+    start = time.perf_counter()
+    strategy.moves  # noqa: B018 (the per-goal relations, built on first use)
+    _emit(relation_s=time.perf_counter() - start)
+    if not explicit:
         return
     start = time.perf_counter()
     try:
@@ -61,10 +136,7 @@ def _worker_fprimepy(name: str, max_states: int, max_seconds: float) -> None:
         states: int | None = len(automaton)
     except OverflowError:
         states = None
-    print(
-        json.dumps({"strategy_s": time.perf_counter() - start, "states": states}),
-        flush=True,
-    )
+    _emit(explicit_s=time.perf_counter() - start, states=states)
 
 
 def _worker_omega(name: str) -> None:
@@ -78,6 +150,7 @@ def _worker_omega(name: str) -> None:
     from fprimepy.synth.symbolic import FormulaBuilder, conjoin
 
     game = read_game_json(CORPUS / f"{name}.json")
+    start = time.perf_counter()
     aut = Automaton()
     aut.declare_variables(**{v: "bool" for v in (*game.env_vars, *game.sys_vars)})
     aut.varlist["env"] = list(game.env_vars)
@@ -96,11 +169,38 @@ def _worker_omega(name: str) -> None:
     aut.qinit = r"\A \E"
     aut.moore = False
     aut.plus_one = False
+    build_s = time.perf_counter() - start
     start = time.perf_counter()
-    z, _, _ = gr1.solve_streett_game(aut)
-    realizable = gr1.is_realizable(z, aut)
+    z, yij, xijk = gr1.solve_streett_game(aut)
+    realizable = bool(gr1.is_realizable(z, aut))
     seconds = time.perf_counter() - start
-    print(json.dumps({"omega_solve_s": seconds, "omega_realizable": bool(realizable)}), flush=True)
+    _emit(omega_solve_s=seconds, omega_realizable=realizable, omega_build_s=build_s)
+    if realizable:
+        start = time.perf_counter()
+        gr1.make_streett_transducer(z, yij, xijk, aut)
+        _emit(omega_strategy_s=time.perf_counter() - start)
+
+
+def _run_slugs(slugs: str, name: str, timeout: float) -> tuple[dict[str, Any], bool]:
+    """slugs as a whole process: its wall time and its verdict."""
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(
+            [slugs, "--onlyRealizability", str(CORPUS / f"{name}.slugsin")],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            check=False,
+        )
+    except subprocess.TimeoutExpired:
+        return {}, True
+    seconds = time.perf_counter() - start
+    text = done.stdout + done.stderr
+    verdict = re.search(r"RESULT: Specification is (un)?realizable", text)
+    return {
+        "slugs_s": seconds,
+        "slugs_realizable": None if verdict is None else verdict.group(1) is None,
+    }, False
 
 
 def _run(args: list[str], timeout: float) -> tuple[dict[str, Any], bool]:
@@ -122,100 +222,193 @@ def _run(args: list[str], timeout: float) -> tuple[dict[str, Any], bool]:
     return merged, timed_out
 
 
+# ------------------------------------------------------------------ the round robin
+def _values(rows: list[dict[str, Any]], key: str) -> list[float]:
+    return [float(r[key]) for r in rows if isinstance(r.get(key), int | float)]
+
+
 def _median(values: list[float]) -> float | None:
-    return round(statistics.median(values), 4) if values else None
+    return float(f"{statistics.median(values):.4g}") if values else None
+
+
+def _geomean(ratios: list[float]) -> float | None:
+    ratios = [r for r in ratios if r > 0]
+    if not ratios:
+        return None
+    return float(f"{math.exp(statistics.fmean(math.log(r) for r in ratios)):.4g}")
+
+
+def _comparison(rows: list[dict[str, Any]], ours: str, theirs: str) -> Comparison | None:
+    """The repetitions where both sides finished (``None`` if there is none)."""
+    pairs = [
+        (float(r[theirs]), float(r[ours]))
+        for r in rows
+        if isinstance(r.get(ours), int | float) and isinstance(r.get(theirs), int | float)
+    ]
+    if not pairs:
+        return None
+    return Comparison("s", tuple(b for b, _ in pairs), tuple(o for _, o in pairs))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0] if __doc__ else None)
     parser.add_argument("--worker", nargs="+", help=argparse.SUPPRESS)
-    parser.add_argument("--games", default="*", help="glob over the corpus's game names")
-    parser.add_argument("--reps", type=int, default=1)
-    parser.add_argument("--timeout", type=float, default=120.0, help="seconds per process")
+    parser.add_argument(
+        "--games",
+        metavar="PATTERN",
+        help="glob over the corpus's game names ('*': all; default: a representative subset)",
+    )
+    add_reps_argument(parser)
+    parser.add_argument("--timeout", type=float, default=180.0, help="seconds per process")
     parser.add_argument("--max-states", type=int, default=25000)
     parser.add_argument(
         "--strategy-seconds", type=float, default=20.0, help="explicit enumeration budget"
     )
-    parser.add_argument("--no-omega", action="store_true")
     args = parser.parse_args()
     if args.worker:
         tool, name = args.worker[0], args.worker[1]
         if tool == "fprimepy":
-            _worker_fprimepy(name, int(args.worker[2]), float(args.worker[3]))
+            explicit, max_states, max_seconds = args.worker[2:5]
+            _worker_fprimepy(name, explicit == "1", int(max_states), float(max_seconds))
         else:
             _worker_omega(name)
         return
+    if args.reps < 3:
+        parser.error(f"--reps: at least 3 interleaved repetitions, not {args.reps}")
     if not CORPUS.is_dir():
         sys.exit(f"no GR(1) corpus: corpus/gr1 of the shared folder, looked for in {where()}")
-    names = sorted(p.stem for p in CORPUS.glob(f"{args.games}.slugsin"))
+    corpus = sorted(p.stem for p in CORPUS.glob("*.slugsin"))
+    if args.games is None:
+        names = [n for n in DEFAULT_GAMES if n in corpus]
+    else:
+        names = [n for n in corpus if fnmatch.fnmatchcase(n, args.games)]
+    if not names:
+        sys.exit(f"no game of {CORPUS} matches {args.games!r}")
+    slugs = shutil.which("slugs")
+    tools = (*TOOLS, "slugs") if slugs else TOOLS
     runs: dict[str, list[dict[str, Any]]] = {n: [] for n in names}
-    notes: dict[str, list[str]] = {n: [] for n in names}
-    for _ in range(args.reps):
+    notes: dict[str, set[str]] = {n: set() for n in names}
+    load_start = Load.now()
+    for rep in range(args.reps):
         for name in names:
-            worker = ["fprimepy", name, str(args.max_states), str(args.strategy_seconds)]
-            ours, ours_late = _run(worker, args.timeout)
-            theirs: dict[str, Any] = {}
-            if not args.no_omega:
-                theirs, theirs_late = _run(["omega", name], args.timeout)
-                if theirs_late:
-                    notes[name].append(f"omega > {args.timeout:.0f} s")
-            if ours_late:
-                notes[name].append(f"fprimepy strategy > {args.timeout:.0f} s")
-            runs[name].append(ours | theirs)
-            print(f"{name}: {json.dumps(ours | theirs)}", file=sys.stderr, flush=True)
+            row: dict[str, Any] = {}
+            for tool in tools if rep % 2 == 0 else tools[::-1]:
+                if tool == "fprimepy":
+                    explicit = "1" if rep == 0 else "0"
+                    worker = [tool, name, explicit, str(args.max_states)]
+                    out, late = _run([*worker, str(args.strategy_seconds)], args.timeout)
+                elif tool == "omega":
+                    out, late = _run([tool, name], args.timeout)
+                else:
+                    assert slugs is not None
+                    out, late = _run_slugs(slugs, name, args.timeout)
+                if late:
+                    notes[name].add(f"{tool} > {args.timeout:g} s (a process timed out)")
+                row |= out
+            runs[name].append(row)
+            print(f"rep {rep + 1}/{args.reps} {name}: {json.dumps(row)}", file=sys.stderr)
+    comparisons: dict[str, Comparison] = {}
     results = []
     for name in names:
         rows = runs[name]
-
-        def values(key: str, rows: list[dict[str, Any]] = rows) -> list[float]:
-            return [r[key] for r in rows if isinstance(r.get(key), int | float)]
-
-        states = [r.get("states") for r in rows]
-        if any(s is None and r.get("realizable") for s, r in zip(states, rows, strict=True)):
-            notes[name].append(
+        first = rows[0]
+        realizable = first.get("realizable")
+        omega_real = first.get("omega_realizable")
+        if omega_real is not None and omega_real != realizable:
+            notes[name].add("VERDICTS DIFFER (fprimepy, omega)")
+        if "slugs_realizable" in first and first["slugs_realizable"] != realizable:
+            notes[name].add("VERDICTS DIFFER (fprimepy, slugs)")
+        if realizable and "explicit_s" in first and first.get("states") is None:
+            notes[name].add(
                 f"explicit strategy > {args.max_states} states or > {args.strategy_seconds:g} s"
                 " (not enumerated: it explodes)"
             )
-        realizable = rows[0].get("realizable") if rows else None
-        omega_real = rows[0].get("omega_realizable") if rows else None
-        if omega_real is not None and omega_real != realizable:
-            notes[name].append("VERDICTS DIFFER")
-        results.append(
-            {
-                "game": name,
-                "realizable": realizable,
-                "solve_s": _median(values("solve_s")),
-                "build_s": _median(values("build_s")),
-                "strategy_s": _median(values("strategy_s")) if states[0] is not None else None,
-                "states": states[0] if realizable else None,
-                "omega_solve_s": _median(values("omega_solve_s")),
-                "notes": sorted(set(notes[name])),
-            }
-        )
+        result: dict[str, Any] = {"game": name, "realizable": realizable}
+        for r in rows:
+            if isinstance(r.get("strategy_s"), float) and isinstance(r.get("relation_s"), float):
+                r["strategy_relation_s"] = r["strategy_s"] + r["relation_s"]
+        for figure, ours, theirs, ratio in (
+            ("solve", "solve_s", "omega_solve_s", "ratio"),
+            ("strategy", "strategy_s", "omega_strategy_s", "strategy_ratio"),
+            ("relation", "strategy_relation_s", "omega_strategy_s", "relation_ratio"),
+        ):
+            c = _comparison(rows, ours, theirs)
+            result[ours] = _median(_values(rows, ours))
+            result[theirs] = _median(_values(rows, theirs))
+            result[ratio] = None if c is None or c.ratio is None else float(f"{c.ratio:.4g}")
+            if c is not None:
+                comparisons[f"{figure}/{name}"] = c
+                if len(c.ours_runs) < args.reps:
+                    notes[name].add(f"{figure}: {len(c.ours_runs)} of {args.reps} runs finished")
+        result["relation_s"] = _median(_values(rows, "relation_s"))
+        result["states"] = first.get("states") if realizable else None
+        result["explicit_s"] = _median(_values(rows[:1], "explicit_s"))
+        result["build_s"] = _median(_values(rows, "build_s"))
+        result["omega_build_s"] = _median(_values(rows, "omega_build_s"))
+        if realizable is False:
+            result["early_exit_s"] = _median(_values(rows, "early_exit_s"))
+        if slugs:
+            for r in rows:
+                if "solve_s" in r and "build_s" in r:
+                    r["fprimepy_process_s"] = r["build_s"] + r["solve_s"]
+            c = _comparison(rows, "fprimepy_process_s", "slugs_s")
+            result["slugs_s"] = _median(_values(rows, "slugs_s"))
+            result["slugs_ratio"] = None if c is None or c.ratio is None else round(c.ratio, 4)
+            if c is not None:
+                comparisons[f"slugs/{name}"] = c
+        result["notes"] = sorted(notes[name])
+        results.append(result)
     _print_table(results)
-    print(json.dumps({"bench": "synth", "results": results}))
+    extra: dict[str, Any] = {
+        "solve_ratio_geomean": _geomean([r["ratio"] for r in results if r["ratio"]]),
+        "strategy_ratio_geomean": _geomean(
+            [r["strategy_ratio"] for r in results if r["strategy_ratio"]]
+        ),
+        "relation_ratio_geomean": _geomean(
+            [r["relation_ratio"] for r in results if r["relation_ratio"]]
+        ),
+    }
+    if slugs:
+        extra["slugs_ratio_geomean"] = _geomean(
+            [r["slugs_ratio"] for r in results if r.get("slugs_ratio")]
+        )
+    print(
+        f"geometric mean of ours / omega: solve {extra['solve_ratio_geomean']}, "
+        f"strategy {extra['strategy_ratio_geomean']}, strategy with relations "
+        f"{extra['relation_ratio_geomean']} (below 1: fprimepy faster)"
+    )
+    print_summary(
+        "synth",
+        comparisons,
+        load_start,
+        args.reps,
+        **extra,
+        games=names,
+        early_exit="off for solve_s (the whole fixpoint, as omega); early_exit_s: default",
+        results=results,
+    )
 
 
 def _print_table(results: list[dict[str, Any]]) -> None:
     def show(v: Any) -> str:
-        return "-" if v is None else (f"{v:.3f}" if isinstance(v, float) else str(v))
+        return "-" if v is None else (f"{v:.4g}" if isinstance(v, float) else str(v))
 
-    header = ("game", "real", "solve_s", "omega_s", "ratio", "strategy_s", "states")
-    print(" | ".join(header))
-    total_ours = total_theirs = 0.0
+    columns = (
+        ("game", "game"),
+        ("real", "realizable"),
+        ("solve_s", "solve_s"),
+        ("omega_s", "omega_solve_s"),
+        ("ratio", "ratio"),
+        ("strategy_s", "strategy_s"),
+        ("omega_strat_s", "omega_strategy_s"),
+        ("strat_ratio", "strategy_ratio"),
+        ("+relation_s", "strategy_relation_s"),
+        ("rel_ratio", "relation_ratio"),
+        ("states", "states"),
+    )
+    print(" | ".join(title for title, _ in columns))
     for r in results:
-        ours, theirs = r["solve_s"], r["omega_solve_s"]
-        ratio = f"{theirs / ours:.1f}x" if ours and theirs else "-"
-        if ours and theirs:
-            total_ours += ours
-            total_theirs += theirs
-        cells = (r["game"], r["realizable"], ours, theirs, ratio, r["strategy_s"], r["states"])
-        print(" | ".join(show(c) for c in cells))
-    if total_ours:
-        print(
-            f"total fixpoint: fprimepy {total_ours:.3f} s, omega {total_theirs:.3f} s, "
-            f"omega / fprimepy = {total_theirs / total_ours:.2f}x"
-        )
+        print(" | ".join(show(r.get(key)) for _, key in columns))
 
 
 if __name__ == "__main__":

@@ -1,32 +1,51 @@
 """Benchmark of cross-process ports over Zenoh, against bare Zenoh measured in the same run.
 
 Two processes on 127.0.0.1. This one runs node ``a`` of a two-node topology; a child runs node
-``b`` with ``fprimepy run --node b``. Then the same shapes with bare Zenoh (a child with a plain
-subscriber and queryable). Prints the results and, as its last line, one JSON object:
+``b`` with ``fprimepy run --node b``. A second pair of sessions does the same jobs with bare Zenoh
+(a child with a plain subscriber and queryable). Every Zenoh session has an explicit loopback
+configuration (``fprimepy.transport.zenoh_config``: listen/connect on 127.0.0.1, multicast
+scouting off). The figures, each measured ``--reps`` times (at least 3), interleaved with its
+baseline by :func:`harness.compare` (baseline then ours, then ours then baseline ...):
 
-* ``throughput_ratio``: messages per second through an async port from ``a`` to ``b`` (first send
-  to the receiving component's handler of the last one, confirmed by a message back), divided by
-  the same with a bare Zenoh publisher and a subscriber callback (target >= 0.5);
-* ``rtt_ratio``: median round trip of a sync port call with a result from ``a`` to ``b``, divided by
-  the median of a bare blocking Zenoh ``get`` answered in the queryable's callback (target <= 2);
-* ``rtt_ms``: that median round trip of a port call, in milliseconds.
+* ``throughput`` (msg/s, higher is better): bursts (``--bursts`` per measurement) of ``--messages``
+  U32 messages, each from the first send to the receiver's handling of the last one, confirmed by
+  a message back. Ours: an async port call per message from ``a`` to a component of ``b``
+  (fprimepy packs up to :data:`BATCH` = 256 messages of one turn of the loop into one
+  publication; the receiving handler runs from the component's queue). Baseline, the *same batching and encoding* done by hand: a ``send(value)`` per message
+  that packs the U32 big-endian with ``struct`` (as fprimepy's codec does) and publishes every 256
+  as one ``put``; the peer's subscriber callback unpacks each U32 and calls a handler per message.
+  ``throughput_ratio`` = ours / baseline, target >= 0.5.
+* ``throughput_unbatched`` (msg/s): ours again against bare Zenoh with one ``put`` per message (the
+  baseline this benchmark used to have; shown for reference, no target).
+* ``rtt`` (ms, lower is better): median round trip, over ``--calls`` calls, of a sync port call
+  with a U32 result from ``a`` to ``b``, against a bare blocking Zenoh ``get`` answered in the
+  peer's queryable callback. ``rtt_ratio`` = ours / baseline, target <= 2; ``rtt_ms`` is ours.
 
-Run: ``python tools/bench/transport.py [--messages N] [--calls N]``.
+The last line printed is one JSON object (:func:`harness.print_summary`)::
+
+    {"bench": "transport", "reps": 3, "load": {...}, "figures": {"throughput": {"baseline": ..,
+     "ours": .., "ratio": .., ...}, ...}, "throughput_ratio": T, "rtt_ratio": R, "rtt_ms": M, ...}
+
+Run: ``python tools/bench/transport.py [--reps N] [--messages N] [--bursts N] [--calls N]
+[--profile DIR]``; ``--profile DIR`` also writes cProfile statistics of both fprimepy nodes
+(``a.prof`` of fprimepy's measurements in this process, ``b.prof`` of the whole node ``b``).
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
-import json
+import cProfile
 import os
 import socket
 import statistics
+import struct
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable, Coroutine
 from pathlib import Path
 from typing import Any
 
@@ -36,9 +55,13 @@ for extra in (str(ROOT), str(HERE)):
     if extra not in sys.path:
         sys.path.insert(0, extra)
 
+from harness import Load, add_reps_argument, compare, print_summary  # noqa: E402
+
 from fprimepy import U32, ActiveComponent, Port, async_input, output, sync_input  # noqa: E402
+from fprimepy.transport.link import BATCH  # noqa: E402
 
 SENTINEL = 0xFFFF_FFFF
+_U32 = struct.Struct(">I")  # fprimepy's codec packs a U32 argument so (big-endian)
 
 TOPOLOGY = """\
 topology: TransportBench
@@ -131,24 +154,29 @@ def _end(child: subprocess.Popen[str]) -> None:
 
 # ------------------------------------------------------------------ bare Zenoh (node b's twin)
 def bare_peer(listen: str, connect: str) -> None:
-    """The bare Zenoh counterpart of node b: count samples, answer queries; until stdin closes."""
+    """The bare Zenoh counterpart of node b: unpack every U32 of a sample and hand it to a
+    handler (which counts, and answers the count at the sentinel); answer queries; until stdin
+    closes."""
     import zenoh
 
     from fprimepy.transport import NodeConfig, zenoh_config
 
-    sentinel = SENTINEL.to_bytes(4, "big")
     with zenoh.open(zenoh_config(NodeConfig("bare-b", listen=(listen,), connect=(connect,)))) as s:
         done = s.declare_publisher(
             "bench/bare/done", congestion_control=zenoh.CongestionControl.BLOCK
         )
         count = [0]
 
-        def on_sample(sample: Any) -> None:
-            if sample.payload.to_bytes() == sentinel:
-                done.put(count[0].to_bytes(4, "big"))
+        def handle(value: int) -> None:  # the twin of Sink.dataIn
+            if value == SENTINEL:
+                done.put(_U32.pack(count[0]))
                 count[0] = 0
             else:
                 count[0] += 1
+
+        def on_sample(sample: Any) -> None:  # one U32 or a batch of them, one after the other
+            for (value,) in _U32.iter_unpack(sample.payload.to_bytes()):
+                handle(value)
 
         def on_query(query: Any) -> None:
             query.reply("bench/bare/ping", query.payload.to_bytes() if query.payload else b"")
@@ -172,7 +200,7 @@ class Bare:
         self.arrived = threading.Event()
 
         def on_done(sample: Any) -> None:
-            self.got.append(int.from_bytes(sample.payload.to_bytes(), "big"))
+            self.got.append(_U32.unpack(sample.payload.to_bytes())[0])
             self.arrived.set()
 
         self.sub = session.declare_subscriber("bench/bare/done", on_done)
@@ -184,13 +212,7 @@ class Bare:
         replies = self.session.get("bench/bare/ping", payload=b"x", timeout=1.0)
         return bool(self.pub.matching_status.matching) and any(r.ok is not None for r in replies)
 
-    def burst(self, n: int) -> float:
-        self.arrived.clear()
-        put = self.pub.put
-        start = time.perf_counter()
-        for i in range(n):
-            put(i.to_bytes(4, "big"))
-        put(SENTINEL.to_bytes(4, "big"))
+    def _finish(self, n: int, start: float) -> float:
         if not self.arrived.wait(60):
             raise RuntimeError("the bare peer did not answer within 60 s")
         elapsed = time.perf_counter() - start
@@ -198,15 +220,47 @@ class Bare:
             raise RuntimeError(f"{self.got[-1]} of {n} bare messages arrived")
         return n / elapsed
 
+    def burst(self, n: int) -> float:
+        """``n`` messages and the sentinel, :data:`BATCH` per publication, as fprimepy sends."""
+        self.arrived.clear()
+        put, pack, join = self.pub.put, _U32.pack, b"".join
+        pending: list[bytes] = []
+
+        def send(value: int) -> None:  # the twin of an async port call
+            pending.append(pack(value))
+            if len(pending) >= BATCH:
+                put(join(pending))
+                pending.clear()
+
+        start = time.perf_counter()
+        for i in range(n):
+            send(i)
+        send(SENTINEL)
+        if pending:
+            put(join(pending))
+        return self._finish(n, start)
+
+    def burst_unbatched(self, n: int) -> float:
+        """``n`` messages and the sentinel, one publication each."""
+        self.arrived.clear()
+        put, pack = self.pub.put, _U32.pack
+        start = time.perf_counter()
+        for i in range(n):
+            put(pack(i))
+        put(pack(SENTINEL))
+        return self._finish(n, start)
+
     def call(self, i: int) -> float:
         t0 = time.perf_counter()
-        replies = list(
-            self.session.get("bench/bare/ping", payload=i.to_bytes(4, "big"), timeout=5.0)
-        )
+        replies = list(self.session.get("bench/bare/ping", payload=_U32.pack(i), timeout=5.0))
         elapsed = time.perf_counter() - t0
         if not replies or replies[0].ok is None:
             raise RuntimeError("a bare query got no reply")
         return elapsed
+
+    def calls(self, n: int) -> float:
+        """The median round trip of ``n`` gets, in milliseconds."""
+        return statistics.median(self.call(i) for i in range(n)) * 1e3
 
     def close(self) -> None:
         self.sub.undeclare()
@@ -214,8 +268,16 @@ class Bare:
 
 
 # ------------------------------------------------------------------ both, interleaved
-async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[str, float]:
-    """Bursts and calls alternate between fprimepy and bare Zenoh, so both see the same load."""
+def _rate(rates: list[float]) -> float:
+    """Messages per second over bursts of equal size, from each burst's rate."""
+    return len(rates) / sum(1 / r for r in rates)
+
+
+async def measure(
+    folder: Path, messages: int, bursts: int, calls: int, reps: int, profile: Path | None
+) -> tuple[dict[str, Any], float]:
+    """Node a and the bare twin side by side; :func:`harness.compare` alternates them, from a
+    worker thread, while this loop's thread runs fprimepy's side of each measurement."""
     import zenoh
 
     from fprimepy.topology import Deployment, load_topology
@@ -226,15 +288,14 @@ async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[
     topology = load_topology(path)
     a, b = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
     bare_a, bare_b = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
-    children = [
-        _child(
-            [
-                *("-m", "fprimepy.cli", "run", str(path), "--node", "b", "--quiet"),
-                *("--zenoh-listen", b, "--zenoh-connect", a, "--zenoh-timeout", "5"),
-            ]
-        ),
-        _child([str(HERE / "transport.py"), "--bare-peer", bare_b, bare_a]),
+    node_b = [
+        *("-m", "fprimepy.cli", "run", str(path), "--node", "b", "--quiet"),
+        *("--zenoh-listen", b, "--zenoh-connect", a, "--zenoh-timeout", "5"),
     ]
+    if profile is not None:
+        node_b = ["-m", "cProfile", "-o", str(profile / "b.prof"), *node_b]
+    children = [_child(node_b), _child([str(HERE / "transport.py"), "--bare-peer", bare_b, bare_a])]
+    profiler = cProfile.Profile() if profile is not None else None
     try:
         plan = plan_node(topology, "a")
         link = NodeLink(topology, plan, NodeConfig("a", listen=(a,), connect=(b,), timeout=5.0))
@@ -253,6 +314,13 @@ async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[
                 source: Any = dep["source"]  # transport.Source (this file, imported by its name)
                 loop = asyncio.get_running_loop()
 
+                async def ours_bursts() -> float:
+                    return _rate([await burst(messages) for _ in range(bursts)])
+
+                def bare_bursts(unbatched: bool = False) -> float:
+                    send = bare.burst_unbatched if unbatched else bare.burst
+                    return _rate([send(messages) for _ in range(bursts)])
+
                 async def burst(n: int) -> float:
                     source.done = loop.create_future()
                     send = source.dataOut
@@ -266,33 +334,50 @@ async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[
                         raise RuntimeError(f"{count} of {n} messages arrived")
                     return n / elapsed
 
-                def call(i: int) -> float:
-                    t0 = time.perf_counter()
-                    source.pingOut(i)
-                    return time.perf_counter() - t0
+                async def round_trips(n: int) -> float:
+                    ping, clock = source.pingOut, time.perf_counter
+                    rtts = []
+                    for i in range(n):
+                        t0 = clock()
+                        if ping(i) != i:
+                            raise RuntimeError("a port call returned a wrong result")
+                        rtts.append(clock() - t0)
+                    return statistics.median(rtts) * 1e3
 
-                await burst(min(messages, 2000))  # warm-up
-                bare.burst(min(messages, 2000))
-                ours_rate = bare_rate = 0.0
-                for _ in range(trials):
-                    bare_rate = max(bare_rate, bare.burst(messages))
-                    ours_rate = max(ours_rate, await burst(messages))
-                for i in range(100):
-                    call(i)
-                    bare.call(i)
-                ours_rtt: list[float] = []
-                bare_rtt: list[float] = []
-                block = 50
-                for start in range(0, calls, block):
-                    bare_rtt += [bare.call(i) for i in range(start, start + block)]
-                    ours_rtt += [call(i) for i in range(start, start + block)]
+                def on_loop(make: Callable[[], Coroutine[Any, Any, float]]) -> Callable[[], float]:
+                    """One measurement, run on the loop's thread (profiled there if asked)."""
+
+                    async def profiled() -> float:
+                        if profiler is not None:
+                            profiler.enable()  # this thread only: the loop's
+                        try:
+                            return await make()
+                        finally:
+                            if profiler is not None:
+                                profiler.disable()
+
+                    return lambda: asyncio.run_coroutine_threadsafe(profiled(), loop).result()
+
+                warm = min(messages, 2000)
+                await burst(warm)
+                await round_trips(100)
+                await asyncio.to_thread(bare.burst, warm)
+                await asyncio.to_thread(bare.burst_unbatched, warm)
+                await asyncio.to_thread(bare.calls, 100)
+                ours_burst = on_loop(ours_bursts)
+                figures = {
+                    "throughput": ("msg/s", bare_bursts, ours_burst),
+                    "throughput_unbatched": ("msg/s", lambda: bare_bursts(True), ours_burst),
+                    "rtt": ("ms", lambda: bare.calls(calls), on_loop(lambda: round_trips(calls))),
+                }
+                load_start = Load.now()
+                comparisons = await asyncio.to_thread(
+                    compare, figures, reps, progress=lambda line: print(line, file=sys.stderr)
+                )
             bare.close()
-        return {
-            "ours_rate": ours_rate,
-            "bare_rate": bare_rate,
-            "ours_rtt": statistics.median(ours_rtt),
-            "bare_rtt": statistics.median(bare_rtt),
-        }
+        if profiler is not None and profile is not None:
+            profiler.dump_stats(str(profile / "a.prof"))
+        return comparisons, load_start
     finally:
         for child in children:
             _end(child)
@@ -300,36 +385,47 @@ async def measure(folder: Path, messages: int, calls: int, trials: int) -> dict[
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0] if __doc__ else None)
-    parser.add_argument("--messages", type=int, default=50_000)
-    parser.add_argument("--calls", type=int, default=2000)
-    parser.add_argument("--trials", type=int, default=5)
+    add_reps_argument(parser)
+    parser.add_argument("--messages", type=int, default=100_000, help="messages per burst")
+    parser.add_argument("--bursts", type=int, default=3, help="bursts per measurement")
+    parser.add_argument("--calls", type=int, default=2000, help="round trips per measurement")
+    parser.add_argument("--profile", type=Path, metavar="DIR", help="write a.prof and b.prof")
     parser.add_argument("--bare-peer", nargs=2, metavar=("LISTEN", "CONNECT"))
     args = parser.parse_args()
     if args.bare_peer:
         bare_peer(*args.bare_peer)
         return
+    if args.profile is not None:
+        args.profile.mkdir(parents=True, exist_ok=True)
+        args.profile = args.profile.resolve()
     with tempfile.TemporaryDirectory() as tmp:
-        m = asyncio.run(measure(Path(tmp), args.messages, args.calls, args.trials))
-    our_rate, bare_rate, our_rtt, bare_rtt = (
-        m["ours_rate"],
-        m["bare_rate"],
-        m["ours_rtt"],
-        m["bare_rtt"],
+        comparisons, load_start = asyncio.run(
+            measure(Path(tmp), args.messages, args.bursts, args.calls, args.reps, args.profile)
+        )
+    throughput, unbatched, rtt = (
+        comparisons["throughput"],
+        comparisons["throughput_unbatched"],
+        comparisons["rtt"],
     )
-    print(
-        f"async port, cross-process: {our_rate:,.0f} msg/s; bare Zenoh pub/sub: {bare_rate:,.0f} msg/s"
+
+    def ratio(value: float | None) -> float | None:
+        return None if value is None else round(value, 4)
+
+    print_summary(
+        "transport",
+        comparisons,
+        load_start,
+        args.reps,
+        throughput_ratio=ratio(throughput.ratio),
+        rtt_ratio=ratio(rtt.ratio),
+        rtt_ms=round(rtt.ours, 4),
+        throughput_unbatched_ratio=ratio(unbatched.ratio),
+        batch=BATCH,
+        messages=args.messages,
+        bursts=args.bursts,
+        calls=args.calls,
+        targets={"throughput_ratio": ">= 0.5", "rtt_ratio": "<= 2"},
     )
-    print(
-        f"sync port call round trip: median {our_rtt * 1e3:.3f} ms; "
-        f"bare Zenoh get: {bare_rtt * 1e3:.3f} ms"
-    )
-    result = {
-        "bench": "transport",
-        "throughput_ratio": round(our_rate / bare_rate, 3),
-        "rtt_ratio": round(our_rtt / bare_rtt, 3),
-        "rtt_ms": round(our_rtt * 1e3, 4),
-    }
-    print(json.dumps(result))
 
 
 if __name__ == "__main__":
