@@ -118,6 +118,7 @@ class Solution:
         self,
         *,
         max_states: int | None = None,
+        max_transitions: int | None = None,
         max_seconds: float | None = None,
         prefer: Preference = "progress",
     ) -> Automaton:
@@ -125,8 +126,8 @@ class Solution:
 
         Raises:
             Unrealizable: if the game is unrealizable.
-            OverflowError: if it would have more than ``max_states`` states or take more than
-                ``max_seconds`` to enumerate.
+            OverflowError: if it would have more than ``max_states`` states or
+                ``max_transitions`` transitions, or take more than ``max_seconds`` to enumerate.
         """
         if prefer not in self._automata:
             symbolic = self.symbolic_strategy()
@@ -135,6 +136,7 @@ class Solution:
                 symbolic,
                 self.semantics,
                 max_states=max_states,
+                max_transitions=max_transitions,
                 max_seconds=max_seconds,
                 prefer=prefer,
             )

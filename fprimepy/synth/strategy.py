@@ -178,10 +178,16 @@ def enumerate_automaton(
     semantics: Semantics = "standard",
     *,
     max_states: int | None = None,
+    max_transitions: int | None = None,
     max_seconds: float | None = None,
     prefer: Preference = "progress",
 ) -> Automaton:
     """The explicit automaton of ``strategy``, breadth-first from the initial states.
+
+    ``max_states`` and ``max_transitions`` bound the work by what is enumerated, so that whether
+    a strategy is within them is the same on every machine; ``max_seconds`` bounds it by the
+    clock (checked at every transition, so a state with many environment moves cannot overrun
+    it).
 
     A state is (valuation, goal counter); ids are given in breadth-first order, environment moves
     in binary-counting order, so the result is deterministic for a given variable order.
@@ -193,8 +199,9 @@ def enumerate_automaton(
     "reuse"; GenBuf 5 13,742 vs 8,503.
 
     Raises:
-        OverflowError: when the automaton would exceed ``max_states`` states or the enumeration
-            would take more than ``max_seconds``.
+        OverflowError: when the automaton would exceed ``max_states`` states or
+            ``max_transitions`` transitions, or the enumeration would take more than
+            ``max_seconds``.
     """
     deadline = None if max_seconds is None else time.perf_counter() + max_seconds
     g = strategy.game
@@ -278,13 +285,24 @@ def enumerate_automaton(
         y_next = next(iter(_first(bdd, u, sys_p, 1)))
         return {unprime[k]: b for k, b in y_next.items()}
 
-    initial = [state_id(x, y, 0) for x, y in _initial_states(g, strategy.z, semantics)]
-    while queue:
+    transitions = 0
+
+    def count_transition() -> None:
+        nonlocal transitions
+        transitions += 1
+        if max_transitions is not None and transitions > max_transitions:
+            raise OverflowError(
+                f"the explicit strategy has more than {max_transitions} transitions "
+                f"({len(values)} states so far)"
+            )
         if deadline is not None and time.perf_counter() > deadline:
             raise OverflowError(
                 f"the explicit strategy takes more than {max_seconds:g} s to enumerate "
                 f"({len(values)} states so far)"
             )
+
+    initial = [state_id(x, y, 0) for x, y in _initial_states(g, strategy.z, semantics)]
+    while queue:
         sid = queue.popleft()
         x, y, rank = values[sid]
         here = x | y
@@ -308,6 +326,7 @@ def enumerate_automaton(
         )
         targets: dict[int, Node] = {}
         for x_next, index in moves:
+            count_transition()
             if index not in targets:
                 targets[index] = sys_here & _let(bdd, here, strategy.cases[rank][index].target)
             options = _let(bdd, x_next, targets[index])

@@ -83,6 +83,27 @@ def test_max_states_bounds_the_enumeration() -> None:
 
 
 @pytest.mark.usefixtures("corpus")
+def test_max_transitions_bounds_the_enumeration_by_work_not_by_the_clock() -> None:
+    solution = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin"))
+    whole = solution.strategy()
+    transitions = sum(len(s.successors) for s in whole.states.values())
+    assert transitions > 20
+    with pytest.raises(OverflowError, match="more than 20 transitions"):
+        solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin")).strategy(max_transitions=20)
+    exact = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin")).strategy(
+        max_transitions=transitions
+    )
+    assert len(exact) == len(whole)  # the budget is exact: the same on every machine
+
+
+@pytest.mark.usefixtures("corpus")
+def test_max_seconds_is_checked_within_a_state_too() -> None:
+    solution = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin"))
+    with pytest.raises(OverflowError, match="more than 0 s to enumerate"):
+        solution.strategy(max_seconds=0.0)
+
+
+@pytest.mark.usefixtures("corpus")
 @pytest.mark.parametrize("name", ["grid_4x4_k2", "amba_ahb_realizable_amba_ahb_1"])
 def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
     game = read_slugsin(CORPUS / f"{name}.slugsin")

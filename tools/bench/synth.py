@@ -32,8 +32,10 @@ semantics, as in ``reference/synthesis.md``):
   transducer, against the same omega transducer.
 * fprimepy's explicit strategy (first repetition only, no omega counterpart; ``states``,
   ``explicit_s``): ``Solution.strategy()`` as fprimepy computes it, capped at ``--max-states``
-  states and ``--strategy-seconds`` of enumeration: past the cap (GenBuf, AMBA 2-3, whose explicit
-  strategies explode in slugs and omega too) ``states`` is null and the row's notes say so.
+  states and ``--max-transitions`` transitions, a budget of enumerated work rather than seconds,
+  so that ``states`` is the same on every machine, however loaded: past the cap (GenBuf 10/20,
+  AMBA 2-3, whose explicit strategies explode in slugs and omega too) ``states`` is null and the
+  row's notes say so.
 * slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
   as a whole process (parsing and BDD build included, so a little in slugs's disfavour), against
   fprimepy's ``build_s + solve_s``; in the round robin after omega.
@@ -105,7 +107,7 @@ def _emit(**row: Any) -> None:
     print(json.dumps(row), flush=True)
 
 
-def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_seconds: float) -> None:
+def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_transitions: int) -> None:
     from fprimepy.synth import read_slugsin, solve
 
     game = read_slugsin(CORPUS / f"{name}.slugsin")
@@ -132,7 +134,7 @@ def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_seconds: fl
         return
     start = time.perf_counter()
     try:
-        automaton = solution.strategy(max_states=max_states, max_seconds=max_seconds)
+        automaton = solution.strategy(max_states=max_states, max_transitions=max_transitions)
         states: int | None = len(automaton)
     except OverflowError:
         states = None
@@ -262,14 +264,18 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=180.0, help="seconds per process")
     parser.add_argument("--max-states", type=int, default=25000)
     parser.add_argument(
-        "--strategy-seconds", type=float, default=20.0, help="explicit enumeration budget"
+        "--max-transitions",
+        type=int,
+        default=250_000,
+        help="explicit enumeration budget, with --max-states (GenBuf 5: 13,742 states, 111,233 "
+        "transitions)",
     )
     args = parser.parse_args()
     if args.worker:
         tool, name = args.worker[0], args.worker[1]
         if tool == "fprimepy":
-            explicit, max_states, max_seconds = args.worker[2:5]
-            _worker_fprimepy(name, explicit == "1", int(max_states), float(max_seconds))
+            explicit, max_states, max_transitions = args.worker[2:5]
+            _worker_fprimepy(name, explicit == "1", int(max_states), int(max_transitions))
         else:
             _worker_omega(name)
         return
@@ -296,7 +302,7 @@ def main() -> None:
                 if tool == "fprimepy":
                     explicit = "1" if rep == 0 else "0"
                     worker = [tool, name, explicit, str(args.max_states)]
-                    out, late = _run([*worker, str(args.strategy_seconds)], args.timeout)
+                    out, late = _run([*worker, str(args.max_transitions)], args.timeout)
                 elif tool == "omega":
                     out, late = _run([tool, name], args.timeout)
                 else:
@@ -320,7 +326,7 @@ def main() -> None:
             notes[name].add("VERDICTS DIFFER (fprimepy, slugs)")
         if realizable and "explicit_s" in first and first.get("states") is None:
             notes[name].add(
-                f"explicit strategy > {args.max_states} states or > {args.strategy_seconds:g} s"
+                f"explicit strategy > {args.max_states} states or > {args.max_transitions} transitions"
                 " (not enumerated: it explodes)"
             )
         result: dict[str, Any] = {"game": name, "realizable": realizable}
