@@ -38,6 +38,7 @@ from fprimepy.logic.formula import (
     Or,
     Var,
     nesting,
+    subformulas,
 )
 from fprimepy.logic.game import Conjunct, GR1Game, Origin, Part
 from fprimepy.logic.game_checks import check_game
@@ -214,17 +215,6 @@ def _parse(line: _Line, variables: set[str]) -> Formula:
             value = _build(top.op, top.args)
 
 
-def _operands(f: Formula) -> tuple[Formula, ...]:
-    match f:
-        case Next(arg) | Not(arg):
-            return (arg,)
-        case And(args) | Or(args):
-            return args
-        case Implies(lhs, rhs) | Iff(lhs, rhs):
-            return (lhs, rhs)
-    return ()
-
-
 def _flatten(f: Formula) -> Formula:
     """``f`` with every chain of binary ``And`` (``Or``) made one ``And`` (``Or``); iterative.
 
@@ -237,7 +227,7 @@ def _flatten(f: Formula) -> Formula:
         g = todo.pop()
         uses[id(g)] = uses.get(id(g), 0) + 1
         if uses[id(g)] == 1:
-            todo.extend(_operands(g))
+            todo.extend(subformulas(g))
     done: dict[int, Formula] = {}
     parts: dict[int, tuple[Formula, ...]] = {}
     stack: list[Formula] = [f]
@@ -248,14 +238,14 @@ def _flatten(f: Formula) -> Formula:
             continue
         operands = parts.get(id(g))
         if operands is None:
-            operands = _operands(g)
+            operands = subformulas(g)
             if isinstance(g, And | Or):
                 chain: list[Formula] = []
                 pending = list(reversed(operands))
                 while pending:
                     a = pending.pop()
                     if type(a) is type(g) and uses[id(a)] == 1:
-                        pending.extend(reversed(_operands(a)))
+                        pending.extend(reversed(subformulas(a)))
                     else:
                         chain.append(a)
                 operands = tuple(chain)

@@ -32,6 +32,7 @@ __all__ = (
     "evaluate",
     "nesting",
     "render_infix",
+    "subformulas",
     "variables",
 )
 
@@ -234,7 +235,8 @@ def render_infix(f: Formula, leaf: Leaf, is_atom: Callable[[Formula], bool]) -> 
     return go(f)
 
 
-def _operands(f: Formula) -> tuple[Formula, ...]:
+def subformulas(f: Formula) -> tuple[Formula, ...]:
+    """The direct operands of ``f`` (none for a variable or a constant)."""
     match f:
         case Next(arg) | Not(arg):
             return (arg,)
@@ -257,7 +259,7 @@ def nesting(f: Formula) -> int:
         g, measured = todo.pop()
         if id(g) in depth:
             continue
-        operands = _operands(g)
+        operands = subformulas(g)
         if measured or not operands:
             depth[id(g)] = 1 + max(depth[id(a)] for a in operands) if operands else 0
             continue
