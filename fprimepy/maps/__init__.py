@@ -9,14 +9,21 @@
     pieces.mapping["left"]                         # ('p1', 'p2')
     pieces.path("p1", "p11")                       # shortest chain of adjacent pieces
     keep_numbering(pieces, {"left": ("p4", "p5")}) # an LTLMoP RegionMapping's piece names
+
+``render_map`` is imported on first use: it needs matplotlib, which takes seconds to import, and
+most of what loads a map never draws it.
 """
+
+from typing import TYPE_CHECKING, Any
 
 from fprimepy.maps.loading import MAP_SUFFIXES, load_map
 from fprimepy.maps.locatives import DEFAULT_NEAR_DISTANCE, between, near, within
 from fprimepy.maps.numbering import keep_numbering
 from fprimepy.maps.overlay import as_pieces, decompose
-from fprimepy.maps.render import render_map
 from fprimepy.maps.types import OTHERS, Decomposition, Piece, Region, RegionMap, Transition
+
+if TYPE_CHECKING:
+    from fprimepy.maps.render import render_map
 
 __all__ = (
     "DEFAULT_NEAR_DISTANCE",
@@ -36,3 +43,11 @@ __all__ = (
     "render_map",
     "within",
 )
+
+
+def __getattr__(name: str) -> Any:
+    if name == "render_map":
+        from fprimepy.maps.render import render_map
+
+        return render_map
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
