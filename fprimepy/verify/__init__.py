@@ -1,7 +1,8 @@
 """An independent verifier of strategy automata against GR(1) games.
 
 It shares no code with the solver (:mod:`fprimepy.synth`): formulas are evaluated on explicit states
-by its own evaluator and the liveness check uses networkx's strongly connected components. A
+by its own evaluator and the liveness check finds strongly connected components with its own
+iterative Tarjan (:mod:`fprimepy.verify.graphs`). A
 strategy the solver extracted is thus checked by a second, simpler implementation.
 """
 

@@ -19,8 +19,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import partial
 
-import networkx as nx
-
 from fprimepy.errors import InputError
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import Conjunct, GR1Game
@@ -32,6 +30,7 @@ from fprimepy.verify.evaluator import (
     compile_formula,
     mentioned,
 )
+from fprimepy.verify.graphs import strongly_connected_components
 from fprimepy.verify.report import Problem, VerificationReport, format_valuation
 
 __all__ = ("DEFAULT_LIMIT", "Semantics", "verify")
@@ -313,13 +312,13 @@ class _Checker:
         env_marks = [{e for e in edges if g.holds(vals[e[0]], vals[e[1]])} for g in self.env_goals]
         for j, goal in enumerate(self.sys_goals):
             avoid = [e for e in edges if not goal.holds(vals[e[0]], vals[e[1]])]
-            graph = nx.DiGraph()
-            graph.add_nodes_from(reachable)
-            graph.add_edges_from(avoid)
+            successors: dict[StateId, list[StateId]] = {}
+            for s, t in avoid:
+                successors.setdefault(s, []).append(t)
             component_of: dict[StateId, int] = {}
             components: list[set[StateId]] = []
-            for k, component in enumerate(nx.strongly_connected_components(graph)):
-                components.append(component)
+            for k, component in enumerate(strongly_connected_components(reachable, successors)):
+                components.append(set(component))
                 for s in component:
                     component_of[s] = k
             inner: dict[int, set[tuple[int, int]]] = {}
