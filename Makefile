@@ -27,14 +27,15 @@ endef
 .PHONY: demo ref test bench clean fprime-venv
 
 # F Prime's own tools (fprime-tools 3.5.0, FPP 2.2.0: the framework's requirements.txt) in a venv
-# of their own, for the C++ build tests; without the framework the tests skip (CI: fail).
+# of their own, for the C++ build tests; without the framework the tests skip (CI: fail). Their
+# fprime-cli imports pkg_resources, which setuptools 81 dropped and a venv made without pip lacks.
 FPRIME_ROOT  ?= ../shared/fprime
 FPRIME_VENV  := .venv-fprime
 FPRIME_STAMP := $(FPRIME_VENV)/.installed
 
 $(FPRIME_STAMP):
 	@if [ -f $(FPRIME_ROOT)/requirements.txt ]; then \
-	  $(call venv_install,$(FPRIME_VENV),-r $(FPRIME_ROOT)/requirements.txt) && \
+	  $(call venv_install,$(FPRIME_VENV),'setuptools<81' -r $(FPRIME_ROOT)/requirements.txt) && \
 	  touch $(FPRIME_STAMP); \
 	else \
 	  echo "no F Prime at $(FPRIME_ROOT) (set FPRIME_ROOT): the C++ build tests will skip"; \
