@@ -80,16 +80,21 @@ async def _drive(
         await asyncio.sleep(0.005)
 
 
-async def ours(folder: Path, changes: int) -> list[float]:
-    """The generated deployment: seconds from ``set_sensor`` to the executor's first command."""
+async def executor_reaction(
+    folder: Path, robot: str, sensor: str, changes: int, *, within: float | None = None
+) -> list[float]:
+    """The generated deployment in ``folder``: seconds from ``envManager.set_sensor(sensor)`` to
+    the first start or stop command of ``<robot>Executor`` (to an action or to Move), for each of
+    ``changes`` toggles (``within``: seconds to wait for the first transition; ``None``: no
+    bound)."""
     dep = Deployment(
         load_topology(folder / "topology.yaml"),
         overrides={
-            "resCapStart": {"duration": 0.0},
-            "resCapMove": {"travel_time": 30.0, "stay_time": 30.0},
+            f"{robot}Start": {"duration": 0.0},
+            f"{robot}Move": {"travel_time": 30.0, "stay_time": 30.0},
         },
     )
-    executor, env = dep["resCapExecutor"], dep["envManager"]
+    executor, env = dep[f"{robot}Executor"], dep["envManager"]
     pending: dict[str, float] = {}
     delays: list[float] = []
 
@@ -109,9 +114,15 @@ async def ours(folder: Path, changes: int) -> list[float]:
     dep.on_event(lambda record: first_state.set() if record.name == "SHOW_TRANSITION" else None)
     async with dep.running():
         await dep.command("simManager.START")
-        await first_state.wait()
-        await _drive(lambda v: env.set_sensor("enemy", v), pending, changes)  # type: ignore[attr-defined]
+        await asyncio.wait_for(first_state.wait(), within)
+        await _drive(lambda v: env.set_sensor(sensor, v), pending, changes)  # type: ignore[attr-defined]
     return delays
+
+
+async def ours(folder: Path, changes: int) -> list[float]:
+    """The generated ResCap deployment: seconds from the ``enemy`` sensor's change to the
+    executor's first command."""
+    return await executor_reaction(folder, "resCap", "enemy", changes)
 
 
 async def polling(changes: int, period: float, seed: int) -> list[float]:

@@ -68,11 +68,12 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
 VENV_BIN = Path(sys.executable).parent
 FPRIMEPY = str(VENV_BIN / "fprimepy") if (VENV_BIN / "fprimepy").exists() else "fprimepy"
 SIZES = (5, 10, 20, 30)
@@ -241,57 +242,13 @@ def run_child(
 # reaction (in a child: ``--reaction-child DIR``)
 
 
-def p99(values: Sequence[float]) -> float:
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
-
-
 async def _reaction(folder: Path, changes: int) -> list[float]:
-    """reaction.py's ``ours`` on the grid deployment: seconds from ``set_sensor('fire')`` to the
-    executor's first start/stop command to an action or to Move."""
-    sys.path.insert(0, str(ROOT))
-    from fprimepy.topology import Deployment, load_topology
+    """reaction.py's measurement on the grid deployment: seconds from ``set_sensor('fire')`` to
+    the executor's first start/stop command to an action or to Move."""
+    sys.path.insert(0, str(HERE))
+    from reaction import executor_reaction
 
-    dep = Deployment(
-        load_topology(folder / "topology.yaml"),
-        overrides={
-            f"{NAME}Start": {"duration": 0.0},
-            f"{NAME}Move": {"travel_time": 30.0, "stay_time": 30.0},
-        },
-    )
-    executor, env = dep[f"{NAME}Executor"], dep["envManager"]
-    pending: dict[str, float] = {}
-    delays: list[float] = []
-
-    def timed(target: Callable[..., Any]) -> Callable[..., Any]:
-        def call(*args: Any) -> Any:
-            if args and args[0] in (0, 2) and "t0" in pending:  # a start or a stop command
-                delays.append(time.perf_counter() - pending.pop("t0"))
-            return target(*args)
-
-        return call
-
-    for port in ("actOut", "moveOut"):
-        for i, target in enumerate(executor._targets[port]):
-            if target is not None:
-                executor.connect_output(port, i, timed(target))
-    first_state = asyncio.Event()
-    dep.on_event(lambda record: first_state.set() if record.name == "SHOW_TRANSITION" else None)
-    async with dep.running():
-        await dep.command("simManager.START")
-        await asyncio.wait_for(first_state.wait(), 60)
-        value = False
-        for _ in range(changes):
-            value = not value
-            pending["t0"] = time.perf_counter()
-            env.set_sensor("fire", value)  # type: ignore[attr-defined]
-            for _ in range(100):
-                if "t0" not in pending:
-                    break
-                await asyncio.sleep(0.001)
-            pending.pop("t0", None)
-            await asyncio.sleep(0.005)
-    return delays
+    return await executor_reaction(folder, NAME, "fire", changes, within=60)
 
 
 def reaction_child(folder: Path, changes: int) -> None:
@@ -443,6 +400,9 @@ def measure(n: int, args: argparse.Namespace, work: Path) -> Result:
         except (ValueError, KeyError):
             delays = []
         if delays:
+            sys.path.insert(0, str(HERE))
+            from reaction import p99
+
             result["reaction_median_ms"] = round(statistics.median(delays), 3)
             result["reaction_p99_ms"] = round(p99(delays), 3)
             result["reaction_answered"] = f"{len(delays)}/{args.changes}"
