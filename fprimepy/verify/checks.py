@@ -30,7 +30,7 @@ from fprimepy.verify.evaluator import (
     compile_formula,
     mentioned,
 )
-from fprimepy.verify.graphs import strongly_connected_components
+from fprimepy.verify.graphs import Mask, Transitions
 from fprimepy.verify.report import Problem, VerificationReport, format_valuation
 
 __all__ = ("DEFAULT_LIMIT", "Semantics", "verify")
@@ -308,28 +308,19 @@ class _Checker:
     def check_liveness(
         self, reachable: Sequence[StateId], edges: Sequence[tuple[int, int]]
     ) -> None:
-        vals = self.values
-        env_marks = [{e for e in edges if g.holds(vals[e[0]], vals[e[1]])} for g in self.env_goals]
+        """Per system goal: the components of the transitions avoiding it that hold a cycle on
+        which every environment goal holds (there the environment keeps its promises and the
+        system never reaches the goal)."""
+        names = (*self.game.env_vars, *self.game.sys_vars)
+        graph = Transitions.of(reachable, edges, self.values, names)
+
+        def satisfying(part: _Part) -> Mask:
+            return graph.satisfying(part.holds, sorted(part.current), sorted(part.nxt))
+
+        env_marks = [satisfying(g) for g in self.env_goals]
         for j, goal in enumerate(self.sys_goals):
-            avoid = [e for e in edges if not goal.holds(vals[e[0]], vals[e[1]])]
-            successors: dict[StateId, list[StateId]] = {}
-            for s, t in avoid:
-                successors.setdefault(s, []).append(t)
-            component_of: dict[StateId, int] = {}
-            components: list[set[StateId]] = []
-            for k, component in enumerate(strongly_connected_components(reachable, successors)):
-                components.append(set(component))
-                for s in component:
-                    component_of[s] = k
-            inner: dict[int, set[tuple[int, int]]] = {}
-            for s, t in avoid:
-                k = component_of[s]
-                if component_of[t] == k:
-                    inner.setdefault(k, set()).add((s, t))
-            for k, cycle_edges in sorted(inner.items()):
-                if not all(not marks.isdisjoint(cycle_edges) for marks in env_marks):
-                    continue
-                self.report_cycle(j, goal, tuple(sorted(components[k])))
+            for component in graph.fair_components(~satisfying(goal), env_marks):
+                self.report_cycle(j, goal, component)
 
     def report_cycle(self, j: int, goal: _Part, states: tuple[StateId, ...]) -> None:
         shown = ", ".join(str(s) for s in states[:12]) + (", ..." if len(states) > 12 else "")

@@ -1,71 +1,136 @@
-"""Strongly connected components of an explicit strategy's graph, for the liveness check.
+"""An explicit strategy's transitions as arrays, for the liveness check.
 
-Tarjan's algorithm (R. Tarjan, "Depth-first search and linear graph algorithms", SIAM J. Comput.
-1(2), 1972), written iteratively over integer states and adjacency lists: linear in states plus
-transitions, with no recursion (a strategy may be thousands of states deep), and without the
-per-edge cost of building a general graph object, which the check pays once per system goal.
+The liveness check asks, once per system goal, for the strongly connected components of the
+transitions that avoid the goal: a mission of 400 regions has 400 goals over some 50,000
+transitions, and a component algorithm in Python (Tarjan's, iterative) spent 90 % of ``fprimepy
+generate``'s time there. Here the transitions are two integer arrays; which of them satisfy a
+formula is computed once per distinct valuation of the variables the formula reads (a goal reads a
+few region bits, so a few dozen evaluations stand for 50,000 transitions); and the components come
+from scipy's compiled implementation of Pearce's algorithm (D. J. Pearce, "A space-efficient
+algorithm for finding strongly connected components", Inf. Process. Lett. 116(1), 2016).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 
-__all__ = ("strongly_connected_components",)
+import numpy as np
+import numpy.typing as npt
+from scipy.sparse import csr_array
+from scipy.sparse.csgraph import connected_components
+
+from fprimepy.logic.types import StateId, VarName
+
+__all__ = ("Mask", "Transitions", "strongly_connected_components")
+
+Mask = npt.NDArray[np.bool_]
+Labels = npt.NDArray[np.int32]
+State = Mapping[VarName, bool]
+
+#: codes of a valuation are built in int64: a formula reading more variables than this (current
+#: and next together) is evaluated transition by transition instead
+_MAX_CODE_BITS = 62
 
 
-def strongly_connected_components(
-    nodes: Sequence[int], successors: Mapping[int, Sequence[int]]
-) -> list[list[int]]:
-    """The strongly connected components of the graph over ``nodes`` whose edges are
-    ``successors`` (a node missing from it has none; successors outside ``nodes`` are ignored).
+def strongly_connected_components(n: int, src: npt.ArrayLike, dst: npt.ArrayLike) -> Labels:
+    """The component of each of the nodes ``0 .. n-1`` of the graph with edges ``src[k] ->
+    dst[k]``: ``labels[u] == labels[v]`` exactly when ``u`` and ``v`` are on a common cycle (or
+    equal)."""
+    if n == 0:
+        return np.zeros(0, dtype=np.int32)
+    s = np.asarray(src, dtype=np.int32)
+    d = np.asarray(dst, dtype=np.int32)
+    graph = csr_array((np.ones(len(s), dtype=np.int8), (s, d)), shape=(n, n))
+    _, labels = connected_components(graph, directed=True, connection="strong")
+    return np.asarray(labels, dtype=np.int32)
 
-    Every node is in exactly one component; a node on no cycle is a component of its own.
+
+@dataclass(frozen=True)
+class Transitions:
+    """The transitions ``states[src[k]] -> states[dst[k]]`` and every state's valuation as bits.
+
+    ``bits[p, v]`` is the value of variable ``names[v]`` in ``states[p]``.
     """
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    on_stack: set[int] = set()
-    stack: list[int] = []
-    components: list[list[int]] = []
-    members = set(nodes)
-    counter = 0
-    for root in nodes:
-        if root in index:
-            continue
-        # each frame: a node and the position of the next successor to look at
-        work: list[tuple[int, int]] = [(root, 0)]
-        index[root] = low[root] = counter
-        counter += 1
-        stack.append(root)
-        on_stack.add(root)
-        while work:
-            node, position = work[-1]
-            nexts = successors.get(node, ())
-            if position < len(nexts):
-                work[-1] = (node, position + 1)
-                child = nexts[position]
-                if child not in members:
-                    continue
-                if child not in index:
-                    index[child] = low[child] = counter
-                    counter += 1
-                    stack.append(child)
-                    on_stack.add(child)
-                    work.append((child, 0))
-                elif child in on_stack and index[child] < low[node]:
-                    low[node] = index[child]
-                continue
-            work.pop()
-            if work:
-                parent = work[-1][0]
-                if low[node] < low[parent]:
-                    low[parent] = low[node]
-            if low[node] == index[node]:
-                component: list[int] = []
-                while True:
-                    member = stack.pop()
-                    on_stack.discard(member)
-                    component.append(member)
-                    if member == node:
-                        break
-                components.append(component)
-    return components
+
+    states: tuple[StateId, ...]
+    src: npt.NDArray[np.int32]
+    dst: npt.NDArray[np.int32]
+    names: tuple[VarName, ...]
+    bits: npt.NDArray[np.bool_]
+
+    @staticmethod
+    def of(
+        states: Sequence[StateId],
+        edges: Sequence[tuple[StateId, StateId]],
+        values: Mapping[StateId, State],
+        names: Sequence[VarName],
+    ) -> Transitions:
+        position = {s: p for p, s in enumerate(states)}
+        src = np.fromiter((position[s] for s, _ in edges), dtype=np.int32, count=len(edges))
+        dst = np.fromiter((position[t] for _, t in edges), dtype=np.int32, count=len(edges))
+        bits = np.array([[values[s][v] for v in names] for s in states], dtype=np.bool_).reshape(
+            len(states), len(names)
+        )
+        return Transitions(tuple(states), src, dst, tuple(names), bits)
+
+    def _codes(self, variables: Sequence[VarName]) -> npt.NDArray[np.int64]:
+        """Each state's valuation of ``variables`` as an integer (bit ``k`` is ``variables[k]``)."""
+        column = {v: k for k, v in enumerate(self.names)}
+        weights = np.left_shift(np.int64(1), np.arange(len(variables), dtype=np.int64))
+        chosen = self.bits[:, [column[v] for v in variables]].astype(np.int64)
+        return np.asarray(chosen @ weights, dtype=np.int64)
+
+    def satisfying(
+        self,
+        holds: Callable[[State, State], bool],
+        current: Sequence[VarName],
+        nxt: Sequence[VarName],
+    ) -> Mask:
+        """Which transitions satisfy ``holds(cur, nxt)``, a formula reading the variables
+        ``current`` of the state it leaves and ``nxt`` of the state it enters.
+
+        The formula is evaluated once per distinct valuation of those variables that occurs.
+        """
+        cur, nx = sorted(current), sorted(nxt)
+        if len(cur) + len(nx) > _MAX_CODE_BITS:
+            rows = self.bits
+            names = self.names
+
+            def state(p: int) -> dict[VarName, bool]:
+                return dict(zip(names, rows[p].tolist(), strict=True))
+
+            return np.fromiter(
+                (holds(state(s), state(t)) for s, t in zip(self.src, self.dst, strict=True)),
+                dtype=np.bool_,
+                count=len(self.src),
+            )
+        codes = (self._codes(cur)[self.src] << len(nx)) | self._codes(nx)[self.dst]
+        distinct, inverse = np.unique(codes, return_inverse=True)
+        results = np.empty(len(distinct), dtype=np.bool_)
+        for k, code in enumerate(distinct.tolist()):
+            now = {v: bool((code >> (len(nx) + b)) & 1) for b, v in enumerate(cur)}
+            then = {v: bool((code >> b) & 1) for b, v in enumerate(nx)}
+            results[k] = holds(now, then)
+        return np.asarray(results[inverse.reshape(-1)], dtype=np.bool_)
+
+    def fair_components(self, avoiding: Mask, marks: Sequence[Mask]) -> list[tuple[StateId, ...]]:
+        """The components of the transitions ``avoiding`` that hold a cycle on which every mark
+        occurs (each a set of transitions: the environment's goals), as sorted state ids, in the
+        order of their smallest state."""
+        src, dst = self.src[avoiding], self.dst[avoiding]
+        labels = strongly_connected_components(len(self.states), src, dst)
+        inner = labels[src] == labels[dst]
+        if not inner.any():
+            return []
+        fair = set(np.unique(labels[src[inner]]).tolist())
+        for mark in marks:
+            marked = inner & mark[avoiding]
+            fair &= set(np.unique(labels[src[marked]]).tolist())
+            if not fair:
+                return []
+        found = []
+        ids = np.asarray(self.states)
+        for label in fair:
+            found.append(tuple(sorted(ids[labels == label].tolist())))
+        return sorted(found)
