@@ -12,6 +12,9 @@ games) reads through here, so that a bad file is an :class:`~fprimepy.errors.Inp
   levels (``[`` 10,000 times), aliases that expand to more than :data:`MAX_ALIAS_NODES` nodes
   (the "billion laughs": nine aliases of nine aliases ...) and an alias inside the node it names
   are refused while the document is composed, before anything is built from it;
+  :func:`compose_yaml` / :func:`load_yaml` compose with the same limits on libyaml's parser (C)
+  when PyYAML has it (a 900-region map: 0.2 s against 1.0 s), and on an error read the text again
+  with the Python loader, so that errors have one wording;
 * :func:`load_json` parses JSON with the same nesting limit.
 
 The limits are far above what any of fprimepy's formats needs (a topology is 4 levels deep, a map
@@ -23,12 +26,20 @@ from __future__ import annotations
 import json
 import os
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
-from yaml.composer import ComposerError
-from yaml.constructor import ConstructorError
+from yaml.composer import Composer, ComposerError
+from yaml.constructor import ConstructorError, SafeConstructor
+from yaml.resolver import Resolver
 from yaml.scanner import ScannerError
+
+try:
+    from yaml._yaml import CParser
+except ImportError:  # pragma: no cover - PyYAML built without libyaml
+    HAVE_LIBYAML = False
+else:
+    HAVE_LIBYAML = True
 
 from fprimepy.errors import InputError, Location
 
@@ -37,8 +48,10 @@ __all__ = (
     "MAX_DEPTH",
     "MAX_TEXT_BYTES",
     "YamlLoader",
+    "compose_yaml",
     "decode_text",
     "load_json",
+    "load_yaml",
     "read_json",
     "read_text",
     "yaml_error",
@@ -129,39 +142,26 @@ def read_text(
 
 
 # ---------------------------------------------------------------------------------------- YAML
-def _start(loader: yaml.SafeLoader) -> yaml.Mark | None:
-    event = loader.peek_event()  # type: ignore[no-untyped-call]
-    return event.start_mark if event is not None else None
+class _Limits(Composer):
+    """The composer's limits, shared by both loaders: every node gets its expanded size and
+    depth (an alias counts as the whole node it names); composition stops with a
+    :class:`yaml.MarkedYAMLError` at the first node past :data:`MAX_DEPTH` levels, at the alias
+    that takes the expansion past :data:`MAX_ALIAS_NODES` nodes, or at an alias inside the node it
+    names. The constructors then only ever see a tree of bounded size and depth."""
 
+    if TYPE_CHECKING:  # the parser's, from the loader's other base
 
-class YamlLoader(yaml.SafeLoader):
-    """PyYAML's safe loader that refuses deep nesting, alias bombs and recursive aliases.
+        def check_event(self, *choices: Any) -> bool: ...
+        def peek_event(self) -> Any: ...
 
-    While the document is composed, every node gets its expanded size and depth (an alias counts
-    as the whole node it names); the composer stops with a :class:`yaml.MarkedYAMLError` at the
-    first node past :data:`MAX_DEPTH` levels, at the alias that takes the expansion past
-    :data:`MAX_ALIAS_NODES` nodes, or at an alias inside the node it names. The constructors then
-    only ever see a tree of bounded size and depth.
-    """
-
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
+    def _start_limits(self) -> None:
         self._nesting = 0
         self._expanded: dict[int, tuple[int, int]] = {}  # id(node) -> (size, depth)
         self._alias_nodes = 0
 
-    def fetch_flow_collection_start(self, TokenClass: Any) -> None:
-        # the scanner looks ahead past every unclosed [ or { before the composer sees one: refuse
-        # deep flow nesting here, in time linear in the text
-        if self.flow_level >= MAX_DEPTH:
-            raise ScannerError(
-                None, None, f"nested more than {MAX_DEPTH} levels deep", self.get_mark()
-            )
-        super().fetch_flow_collection_start(TokenClass)
-
     def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
         if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()  # type: ignore[no-untyped-call]
+            event = self.peek_event()
             target = self.anchors.get(event.anchor)
             if target is not None:
                 expanded = self._expanded.get(id(target))
@@ -180,14 +180,18 @@ class YamlLoader(yaml.SafeLoader):
                         f"the aliases expand to more than {MAX_ALIAS_NODES} nodes",
                         event.start_mark,
                     )
-            return super().compose_node(parent, index)
+            return Composer.compose_node(self, parent, index)
         self._nesting += 1
         try:
             if self._nesting > MAX_DEPTH:
+                event = self.peek_event()
                 raise ComposerError(
-                    None, None, f"nested more than {MAX_DEPTH} levels deep", _start(self)
+                    None,
+                    None,
+                    f"nested more than {MAX_DEPTH} levels deep",
+                    event.start_mark if event is not None else None,
                 )
-            node = super().compose_node(parent, index)
+            node = Composer.compose_node(self, parent, index)
         finally:
             self._nesting -= 1
         if node is not None:
@@ -216,6 +220,78 @@ class YamlLoader(yaml.SafeLoader):
         self._expanded[id(node)] = (size, depth)
 
 
+class YamlLoader(_Limits, yaml.SafeLoader):
+    """PyYAML's safe loader (pure Python) that refuses deep nesting, alias bombs and recursive
+    aliases (:class:`_Limits`)."""
+
+    def __init__(self, stream: str) -> None:
+        yaml.SafeLoader.__init__(self, stream)
+        self._start_limits()
+
+    def fetch_flow_collection_start(self, TokenClass: Any) -> None:
+        # the scanner looks ahead past every unclosed [ or { before the composer sees one: refuse
+        # deep flow nesting here, in time linear in the text
+        if self.flow_level >= MAX_DEPTH:
+            raise ScannerError(
+                None, None, f"nested more than {MAX_DEPTH} levels deep", self.get_mark()
+            )
+        super().fetch_flow_collection_start(TokenClass)
+
+
+if HAVE_LIBYAML:
+
+    class FastYamlLoader(_Limits, CParser, SafeConstructor, Resolver):
+        """The same loader on libyaml's scanner and parser (C): the events come from C, the
+        composition with its limits stays :class:`_Limits`'s. A 900-region map composes in
+        0.2 s against 1.0 s."""
+
+        def __init__(self, stream: str) -> None:
+            CParser.__init__(self, stream)
+            SafeConstructor.__init__(self)
+            Resolver.__init__(self)
+            Composer.__init__(self)
+            self._start_limits()
+
+        # Composer's Python composition, not CParser's own (which knows no limits)
+        get_single_node = Composer.get_single_node
+        compose_document = Composer.compose_document
+
+        def compose_scalar_node(self, anchor: Any) -> yaml.ScalarNode:
+            node = Composer.compose_scalar_node(self, anchor)
+            if node.style == "":  # libyaml's plain style; PyYAML's is None
+                node.style = None
+            return node
+
+
+def compose_yaml(text: str) -> tuple[Any, yaml.Node | None]:
+    """The node tree of ``text`` and the loader that composed it (to construct values with).
+
+    libyaml's parser when PyYAML has it; on any error ``text`` is read again by the pure-Python
+    :class:`YamlLoader`, so that errors have one wording (and line and column) everywhere.
+
+    Raises:
+        yaml.YAMLError: if ``text`` is not YAML or exceeds the limits.
+    """
+    if HAVE_LIBYAML:
+        fast = FastYamlLoader(text)
+        try:
+            return fast, fast.get_single_node()
+        except yaml.YAMLError:
+            pass
+    loader = YamlLoader(text)
+    return loader, loader.get_single_node()
+
+
+def load_yaml(text: str) -> Any:
+    """``text``'s data, composed by :func:`compose_yaml` (so within its limits).
+
+    Raises:
+        yaml.YAMLError: if ``text`` is not YAML or exceeds the limits.
+    """
+    loader, node = compose_yaml(text)
+    return loader.construct_document(node) if node is not None else None
+
+
 def _checked(construct: Any, what: str) -> Any:
     """A scalar constructor whose ValueError (``2026-13-45``, an int of 5,000 digits) is a
     :class:`yaml.MarkedYAMLError` at the scalar, not a traceback."""
@@ -237,6 +313,11 @@ YamlLoader.add_constructor(
 YamlLoader.add_constructor(
     "tag:yaml.org,2002:timestamp", _checked(yaml.SafeLoader.construct_yaml_timestamp, "date")
 )
+
+
+if HAVE_LIBYAML:
+    # the same constructors, the checked int and date ones included (registered just above)
+    FastYamlLoader.yaml_constructors = YamlLoader.yaml_constructors
 
 
 def yaml_error(

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -17,7 +18,9 @@ from fprimepy.errors import InputError, Location
 from fprimepy.reading import (
     MAX_ALIAS_NODES,
     MAX_DEPTH,
+    FastYamlLoader,
     YamlLoader,
+    compose_yaml,
     decode_text,
     load_json,
     read_text,
@@ -66,6 +69,9 @@ def test_read_text_refuses_a_missing_file_a_folder_and_an_endless_one(tmp_path: 
         read_text("/dev/zero", limit=1 << 20)
 
 
+ROOT = Path(__file__).resolve().parents[1]
+
+
 def _load(text: str) -> object:
     loader = YamlLoader(text)
     try:
@@ -74,16 +80,70 @@ def _load(text: str) -> object:
         loader.dispose()
 
 
-def test_a_billion_laughs_is_refused_at_once() -> None:
+def _load_fast(text: str) -> object:
+    loader, node = compose_yaml(text)
+    return loader.construct_document(node) if node is not None else None
+
+
+Load = Callable[[str], object]
+
+
+@pytest.fixture(params=[_load, _load_fast], ids=["python", "libyaml"])
+def load(request: pytest.FixtureRequest) -> Load:
+    """PyYAML's pure-Python loader, and :func:`compose_yaml` (libyaml's parser, falling back to the
+    Python loader on an error): both refuse what is past the limits."""
+    fn: Load = request.param
+    return fn
+
+
+def _tree(node: yaml.Node | None) -> object:
+    """A node tree as plain data: tags, values, styles and the marks of every node."""
+    if node is None:
+        return None
+    marks = (node.start_mark.line, node.start_mark.column, node.end_mark.line, node.end_mark.column)
+    if isinstance(node, yaml.ScalarNode):
+        return (node.tag, node.value, node.style, marks)
+    if isinstance(node, yaml.SequenceNode):
+        return (node.tag, node.flow_style, marks, [_tree(n) for n in node.value])
+    assert isinstance(node, yaml.MappingNode)
+    pairs = [(_tree(k), _tree(v)) for k, v in node.value]
+    return (node.tag, node.flow_style, marks, pairs)
+
+
+def test_the_libyaml_loader_composes_the_same_trees_as_the_python_one() -> None:
+    files = sorted([*ROOT.glob("topologies/**/*.yaml"), *ROOT.glob("specs/**/*.yaml")], key=str)
+    assert len(files) > 5
+    texts = [f.read_text() for f in files] + [
+        "a: |\n  one\n  two\nb: >\n  folded\nc: 'q'\nd: \"dq\"\ne: plain\nf: ~\n",
+        "base: &b {x: 1}\none: *b\n",
+        "- 1\n- 2.5\n- true\n- 2026-01-02\n- [a, {b: c}]\n",
+    ]
+    for text in texts:
+        expected = YamlLoader(text).get_single_node()
+        loader, node = compose_yaml(text)
+        assert isinstance(loader, FastYamlLoader)
+        assert _tree(node) == _tree(expected)
+
+
+def test_an_error_has_the_python_loaders_wording_and_place() -> None:
+    text = "a: 1\nb: [1, 2\nc: 3\n"
+    with pytest.raises(yaml.MarkedYAMLError) as python:
+        YamlLoader(text).get_single_node()
+    with pytest.raises(yaml.MarkedYAMLError) as composed:
+        compose_yaml(text)
+    assert str(composed.value) == str(python.value)
+
+
+def test_a_billion_laughs_is_refused_at_once(load: Load) -> None:
     start = time.process_time()
     with pytest.raises(yaml.MarkedYAMLError, match=f"more than {MAX_ALIAS_NODES} nodes") as info:
-        _load(BILLION_LAUGHS)
+        load(BILLION_LAUGHS)
     assert time.process_time() - start < 2
     assert info.value.problem_mark is not None and info.value.problem_mark.line == 5
 
 
-def test_a_few_aliases_still_work() -> None:
-    assert _load("base: &b {x: 1}\none: *b\ntwo: [*b, *b]\n") == {
+def test_a_few_aliases_still_work(load: Load) -> None:
+    assert load("base: &b {x: 1}\none: *b\ntwo: [*b, *b]\n") == {
         "base": {"x": 1},
         "one": {"x": 1},
         "two": [{"x": 1}, {"x": 1}],
@@ -105,15 +165,17 @@ def test_a_few_aliases_still_work() -> None:
         ("a: " + "9" * 5000 + "\n", "not a valid integer"),
     ],
 )
-def test_yaml_past_the_limits_is_an_error_with_its_place(text: str, message: str) -> None:
+def test_yaml_past_the_limits_is_an_error_with_its_place(
+    text: str, message: str, load: Load
+) -> None:
     with pytest.raises(yaml.MarkedYAMLError, match=re.escape(message)) as info:
-        _load(text)
+        load(text)
     assert info.value.problem_mark is not None
 
 
-def test_nesting_up_to_the_limit_loads() -> None:
+def test_nesting_up_to_the_limit_loads(load: Load) -> None:
     depth = MAX_DEPTH
-    assert _load("[" * depth + "]" * depth) is not None
+    assert load("[" * depth + "]" * depth) is not None
 
 
 def test_json_nested_too_deeply_is_an_input_error() -> None:

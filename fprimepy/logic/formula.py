@@ -10,7 +10,7 @@ syntax (``!``, ``&``, ``|``, ``->``, ``<->``, ``next(...)``).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TypeAlias
 
@@ -122,14 +122,17 @@ def _wrap(f: Formula) -> str:
 
 
 def conj(parts: Iterable[Formula]) -> Formula:
-    """The conjunction of ``parts``, flattened, without ``TRUE``; ``TRUE`` when empty."""
+    """The conjunction of ``parts``, flattened, without ``TRUE``; ``TRUE`` when empty.
+
+    Constants are recognised by type, not by ``==`` (a dataclass comparison per part made this a
+    third of compiling a 900-region map)."""
     flat: list[Formula] = []
     for p in parts:
         if isinstance(p, And):
             flat.extend(p.args)
-        elif p != TRUE:
+        elif not (isinstance(p, Const) and p.value):
             flat.append(p)
-    if FALSE in flat:
+    if any(isinstance(f, Const) and not f.value for f in flat):
         return FALSE
     if not flat:
         return TRUE
@@ -142,36 +145,36 @@ def disj(parts: Iterable[Formula]) -> Formula:
     for p in parts:
         if isinstance(p, Or):
             flat.extend(p.args)
-        elif p != FALSE:
+        elif not (isinstance(p, Const) and not p.value):
             flat.append(p)
-    if TRUE in flat:
+    if any(isinstance(f, Const) and f.value for f in flat):
         return TRUE
     if not flat:
         return FALSE
     return flat[0] if len(flat) == 1 else Or(tuple(flat))
 
 
-def _walk(f: Formula, primed: bool) -> Iterator[tuple[str, bool]]:
-    match f:
-        case Const():
-            return
-        case Var(name):
-            yield name, primed
-        case Next(arg):
-            yield from _walk(arg, True)
-        case Not(arg):
-            yield from _walk(arg, primed)
-        case And(args) | Or(args):
-            for a in args:
-                yield from _walk(a, primed)
-        case Implies(lhs, rhs) | Iff(lhs, rhs):
-            yield from _walk(lhs, primed)
-            yield from _walk(rhs, primed)
-
-
 def variables(f: Formula) -> set[tuple[str, bool]]:
-    """The variables of ``f`` as ``(name, primed)`` pairs; ``primed`` means under ``next``."""
-    return set(_walk(f, False))
+    """The variables of ``f`` as ``(name, primed)`` pairs; ``primed`` means under ``next``.
+
+    Iterative (an explicit stack): no recursion, and no chain of nested generators, which costs
+    each variable the depth it sits at."""
+    found: set[tuple[str, bool]] = set()
+    stack: list[tuple[Formula, bool]] = [(f, False)]
+    while stack:
+        g, primed = stack.pop()
+        if isinstance(g, Var):
+            found.add((g.name, primed))
+        elif isinstance(g, Not):
+            stack.append((g.arg, primed))
+        elif isinstance(g, And | Or):
+            stack.extend((a, primed) for a in g.args)
+        elif isinstance(g, Next):
+            stack.append((g.arg, True))
+        elif isinstance(g, Implies | Iff):
+            stack.append((g.lhs, primed))
+            stack.append((g.rhs, primed))
+    return found
 
 
 def evaluate(f: Formula, current: dict[str, bool], nxt: dict[str, bool] | None = None) -> bool:

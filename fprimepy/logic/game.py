@@ -12,6 +12,7 @@ the system picks its next values after seeing the environment's next values. The
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Literal
 
 from fprimepy.logic.formula import Formula, conj
@@ -70,6 +71,10 @@ class RegionEncoding:
     bits: tuple[VarName, ...]
     scheme: Literal["binary", "onehot"] = "binary"
 
+    @cached_property
+    def _index(self) -> dict[str, int]:
+        return {r: i for i, r in enumerate(self.regions)}
+
     def region_of(self, valuation: Valuation) -> str | None:
         """The region a valuation of the bits names, or ``None`` if it names none."""
         if self.scheme == "onehot":
@@ -88,7 +93,7 @@ class RegionEncoding:
         Raises:
             KeyError: if ``region`` is not one of :attr:`regions`.
         """
-        index = self.regions.index(region) if region in self.regions else -1
+        index = self._index.get(region, -1)
         if index < 0:
             raise KeyError(region)
         if self.scheme == "onehot":

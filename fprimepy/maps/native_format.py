@@ -30,7 +30,7 @@ import yaml
 from fprimepy.errors import InputError, Location
 from fprimepy.maps.polygons import make_polygon
 from fprimepy.maps.types import Color, Region, RegionMap
-from fprimepy.reading import YamlLoader, load_json, read_text, yaml_error
+from fprimepy.reading import compose_yaml, load_json, read_text, yaml_error
 
 __all__ = ("parse_geojson", "parse_yaml", "read_geojson", "read_yaml")
 
@@ -58,11 +58,11 @@ class _Yaml:
         self.file = file
         self.lines = text.splitlines()
         self.text = text
-        self.loader = YamlLoader(text)
+        self.loader: Any = None  # the loader that composed the tree, to construct values with
 
     def root(self) -> yaml.Node:
         try:
-            node = self.loader.get_single_node()
+            self.loader, node = compose_yaml(self.text)
         except yaml.YAMLError as exc:
             raise yaml_error(exc, self.file, self.text) from None
         if node is None:
@@ -203,11 +203,13 @@ def parse_yaml(text: str, file: str) -> RegionMap:
         raise InputError("map has no boundary region", Location(file, 1))
     boundary = _yaml_region(doc, top["boundary"], 0, is_boundary=True)
     regions: list[Region] = []
+    names: set[str] = set()
     items = doc.sequence(top["regions"], "regions") if "regions" in top else []
     for index, item in enumerate(items):
         region = _yaml_region(doc, item, index, is_boundary=False)
-        if any(r.name == region.name for r in regions):
+        if region.name in names:
             raise doc.error(f"duplicate region name '{region.name}'", item)
+        names.add(region.name)
         if region.name.lower() == "boundary":
             raise doc.error("the boundary is the top-level 'boundary' key, not a region", item)
         regions.append(region)

@@ -277,9 +277,10 @@ def lower_project(
 
 
 def _add_region_constraints(parts: dict[Part, list[Conjunct]], regions: Regions) -> None:
+    # the region formulas are built with ``next`` on variables only (no push_next needed)
     if len(regions.pieces) > 1:
         for text, formula in regions.topology():
-            parts["sys_safety"].append(Conjunct(push_next(formula), Origin("topology", text=text)))
+            parts["sys_safety"].append(Conjunct(formula, Origin("topology", text=text)))
     needs_valid = regions.encoding.scheme == "onehot" or 2 ** len(regions.encoding.bits) > len(
         regions.pieces
     )
@@ -289,7 +290,7 @@ def _add_region_constraints(parts: dict[Part, list[Conjunct]], regions: Regions)
             Conjunct(regions.valid(False), Origin("region", text=f"start in {what}"))
         )
         parts["sys_safety"].append(
-            Conjunct(push_next(regions.valid(True)), Origin("region", text=f"always in {what}"))
+            Conjunct(regions.valid(True), Origin("region", text=f"always in {what}"))
         )
 
 

@@ -12,7 +12,7 @@ from typing import Any
 import yaml
 
 from fprimepy.errors import InputError, Location
-from fprimepy.reading import YamlLoader, read_text, yaml_error
+from fprimepy.reading import compose_yaml, read_text, yaml_error
 from fprimepy.spec.project import (
     ACTION_KINDS,
     GR1_KEYS,
@@ -58,14 +58,11 @@ class _Yaml:
         self.file = str(path)
         self.raw = read_text(path, what="project")
         self.lines = self.raw.splitlines()
-        loader = YamlLoader(self.raw)
         try:
-            self.node = loader.get_single_node()
+            loader, self.node = compose_yaml(self.raw)
             data = loader.construct_document(self.node) if self.node is not None else None
         except yaml.YAMLError as exc:
             raise yaml_error(exc, self.file, self.raw) from None
-        finally:
-            loader.dispose()
         if not isinstance(data, dict):
             raise InputError(
                 "a project file is a YAML mapping (key: value)", Location(self.file, 1, 1)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 from fprimepy.logic.formula import Formula, Iff, Implies, Next, Var, conj, disj
@@ -40,6 +40,10 @@ class Regions:
     adjacency: Mapping[str, frozenset[str]]
     #: regions of the map that are not propositions: obstacles and the boundary
     excluded: frozenset[str] = frozenset()
+    #: the pieces' codes, made once each: (piece, primed) -> formula
+    _codes: dict[tuple[str, bool], Formula] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     @property
     def pieces(self) -> tuple[str, ...]:
@@ -52,10 +56,15 @@ class Regions:
 
     def piece(self, piece: str, primed: bool = False) -> Formula:
         """The code of one piece: ``(!bit0 & bit1 ...)``, under ``next`` when ``primed``."""
-        values = self.encoding.valuation_of(piece)
-        if self.encoding.scheme == "onehot":
-            return literal(piece, True, primed)
-        return conj(literal(bit, values[bit], primed) for bit in self.encoding.bits)
+        code = self._codes.get((piece, primed))
+        if code is None:
+            if self.encoding.scheme == "onehot":
+                code = literal(piece, True, primed)
+            else:
+                values = self.encoding.valuation_of(piece)
+                code = conj(literal(bit, values[bit], primed) for bit in self.encoding.bits)
+            self._codes[piece, primed] = code
+        return code
 
     def region(self, name: str, primed: bool = False) -> Formula:
         """ "In region ``name``": the disjunction of its pieces' codes."""
@@ -72,9 +81,11 @@ class Regions:
         The text names the regions (``from porch go to porch or deck, living``; a piece of a split
         region as ``left (p1)``)."""
         names = PlaceNames(self.mapping)
+        order = {p: k for k, p in enumerate(self.pieces)}
         for piece in self.pieces:
             near = self.adjacency.get(piece, frozenset())
-            targets = [piece, *(p for p in self.pieces if p in near and p != piece)]
+            adjacent = sorted((p for p in near if p in order and p != piece), key=order.__getitem__)
+            targets = [piece, *adjacent]
             formula = Implies(self.piece(piece), disj(self.piece(t, True) for t in targets))
             here = names.name(piece)
             others = ", ".join(names.name(t) for t in targets[1:]) or "nowhere else"
