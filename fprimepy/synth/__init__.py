@@ -10,6 +10,7 @@ from fprimepy.formats.infix import parse_infix
 from fprimepy.formats.json_game import parse_game_json, read_game_json
 from fprimepy.formats.slugsin import parse_slugsin, read_slugsin
 from fprimepy.synth.backend import BACKENDS, Backend, open_backend
+from fprimepy.synth.explicit import enumerate_automaton
 from fprimepy.synth.fixpoint import (
     GoalLayers,
     Semantics,
@@ -23,7 +24,7 @@ from fprimepy.synth.fixpoint import (
     winning_set,
 )
 from fprimepy.synth.solver import SEMANTICS, Solution, SolveStats, Unrealizable, solve
-from fprimepy.synth.strategy import SymbolicStrategy, build_strategy, enumerate_automaton
+from fprimepy.synth.strategy import SymbolicStrategy, build_strategy
 from fprimepy.synth.symbolic import SymbolicGame, build_symbolic, prime_name
 
 __all__ = (

@@ -7,7 +7,8 @@ Sec. 3 (thesis formula 2-2). With ``x`` the environment's and ``y`` the system's
     W        = nu Z. /\\_j mu Y. \\/_i nu X. cpre( (J^s_j & Z') | Y' | (!J^e_i & X') )
 
 The goals ``J^s_j`` and assumptions ``J^e_i`` are transition formulas (slugs's transition-based
-GR(1); a state formula ``J`` enters primed, which is the paper's state-based reading).
+GR(1); how a state formula ``J`` is read, on the state left or the one entered, is
+:class:`~fprimepy.synth.symbolic.SymbolicGame`'s choice).
 
 Implementation choices (each measured on the corpus, see ``tools/bench/synth.py``):
 

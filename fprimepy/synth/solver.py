@@ -13,14 +13,10 @@ from rich.table import Table
 from fprimepy.errors import FprimepyError, InputError
 from fprimepy.logic import Automaton, GR1Game
 from fprimepy.synth.backend import Node
+from fprimepy.synth.explicit import Preference, enumerate_automaton
 from fprimepy.synth.fixpoint import Semantics, WinningRegion, losing_initial_states, solve_fixpoint
 from fprimepy.synth.progress import FixpointProgress
-from fprimepy.synth.strategy import (
-    Preference,
-    SymbolicStrategy,
-    build_strategy,
-    enumerate_automaton,
-)
+from fprimepy.synth.strategy import SymbolicStrategy, build_strategy
 from fprimepy.synth.symbolic import SymbolicGame, build_symbolic
 
 __all__ = ("SEMANTICS", "Solution", "SolveStats", "Unrealizable", "solve")

@@ -101,8 +101,15 @@ class SymbolicGame:
     """The six parts of a GR(1) game as BDDs in one manager.
 
     ``env_trans`` ranges over ``x, y, x'``; ``sys_trans`` over ``x, y, x', y'``. ``env_goals``
-    (assumptions ``J^e_i``) and ``sys_goals`` (guarantees ``J^s_j``) are transition formulas: a
-    conjunct written over current values is stored primed. ``sys_trans_parts`` keeps the
+    (assumptions ``J^e_i``) and ``sys_goals`` (guarantees ``J^s_j``) are transition formulas. A
+    conjunct written over current values only (a state formula ``J``: "infinitely often J") holds
+    on a transition either from a ``J`` state or into one; both readings define the same winning
+    region, but not the same strategy. A guarantee over the system's variables only (a region to
+    visit) is read on the state entered: the system's own move reaches it, and the goal counter
+    moves on at once (grid 16x16: 1,574 states against 3,580). A guarantee that reads an
+    environment variable, and every assumption, is read on the state left, as slugs does: the
+    system cannot choose the environment's next values, and moving into ``J`` splits every layer by
+    the environment's moves (GenBuf 5: 6,855 states against 13,742). ``sys_trans_parts`` keeps the
     conjuncts of ``sys_trans`` (for partitioned image computations).
     """
 
@@ -184,9 +191,15 @@ def build_symbolic(
     def part(name: str) -> list[Node]:
         return [builder.build(c.formula) for c in getattr(game, name)]
 
-    def goal(f: Formula) -> Node:
-        has_next = any(primed for _, primed in variables(f))
-        return builder.build(f, primed=not has_next)
+    env_names = frozenset(game.env_vars)
+
+    def goal(f: Formula, *, guarantee: bool) -> Node:
+        """A liveness conjunct as a transition formula (see :class:`SymbolicGame`)."""
+        found = variables(f)
+        if any(primed for _, primed in found):
+            return builder.build(f)
+        reads_env = any(name in env_names for name, _ in found)
+        return builder.build(f, primed=guarantee and not reads_env)
 
     env_trans_parts = part("env_safety")
     sys_trans_parts = part("sys_safety")
@@ -199,8 +212,8 @@ def build_symbolic(
         sys_init=conjoin(part("sys_init"), bdd.true),
         env_trans=_ordered_conjunction(env_trans_parts, bdd),
         sys_trans=_ordered_conjunction(sys_trans_parts, bdd),
-        env_goals=tuple(goal(c.formula) for c in game.env_liveness) or (bdd.true,),
-        sys_goals=tuple(goal(c.formula) for c in game.sys_liveness) or (bdd.true,),
+        env_goals=tuple(goal(c.formula, guarantee=False) for c in game.env_liveness) or (bdd.true,),
+        sys_goals=tuple(goal(c.formula, guarantee=True) for c in game.sys_liveness) or (bdd.true,),
         sys_trans_parts=tuple(sys_trans_parts),
         primes=primes,
     )

@@ -11,10 +11,19 @@ from fprimepy.synth.symbolic import FormulaBuilder
 from tests.synth.synth_helpers import CORPUS, make_game
 
 
-def test_state_goal_is_read_in_the_next_state() -> None:
+def test_a_state_guarantee_over_system_variables_is_read_in_the_state_entered() -> None:
     g = build_symbolic(make_game("e", "a", sys_liveness=("a",), env_liveness=("!e",)))
     assert g.sys_goals == (g.bdd.var("a'"),)
-    assert g.env_goals == (~g.bdd.var("e'"),)
+
+
+def test_a_state_guarantee_reading_the_environment_is_read_in_the_state_left() -> None:
+    g = build_symbolic(make_game("e", "a", sys_liveness=("a | e",)))
+    assert g.sys_goals == (g.bdd.var("a") | g.bdd.var("e"),)
+
+
+def test_a_state_assumption_is_read_in_the_state_left() -> None:
+    g = build_symbolic(make_game("e", "a", sys_liveness=("a",), env_liveness=("!e",)))
+    assert g.env_goals == (~g.bdd.var("e"),)
 
 
 def test_goal_with_a_next_value_stays_a_transition_formula() -> None:
