@@ -20,8 +20,9 @@ from __future__ import annotations
 import asyncio
 import contextvars
 import inspect
-from collections.abc import Awaitable, Callable, Coroutine
+from collections.abc import Awaitable, Callable, Coroutine, Iterable
 from functools import partial
+from operator import length_hint
 from typing import Any, ClassVar, Literal, Protocol
 
 from fprimepy.core.clock import Clock, RealClock
@@ -36,13 +37,31 @@ from fprimepy.core.queue import MessageQueue, QueueStatistics
 from fprimepy.core.telemetry import Channel
 from fprimepy.core.types import deserialize, float_problem, serialize
 
-__all__ = ("ActiveComponent", "Component", "PassiveComponent", "QueuedComponent", "Runner")
+__all__ = (
+    "ActiveComponent",
+    "BulkInput",
+    "Component",
+    "PassiveComponent",
+    "QueuedComponent",
+    "Runner",
+)
 
 FaultPolicy = Literal["event", "fatal"]
 
 _current: contextvars.ContextVar[Component | None] = contextvars.ContextVar(
     "fprimepy_component", default=None
 )
+
+
+class BulkInput(Protocol):
+    """What :meth:`Component.input_bulk_callable` returns: queue many messages of one async
+    input at once."""
+
+    def __call__(
+        self,
+        arguments: Iterable[tuple[Any, ...]],
+        on_error: Callable[[tuple[Any, ...], Exception], None] | None = None,
+    ) -> None: ...
 
 
 class Runner(Protocol):
@@ -213,6 +232,35 @@ class Component:
             return partial(self._guarded, spec.name, handler, index)
         return partial(self._enqueue, spec, handler, index)
 
+    def input_bulk_callable(self, port: str, index: int = 0) -> BulkInput | None:
+        """For an async input, what a sender of many messages at once calls instead of
+        :meth:`input_callable` once per message (the transport link, for a batch from another
+        node); ``None`` for a sync or guarded input.
+
+        ``bulk(arguments, on_error)`` queues ``input_callable(port, index)(*args)`` for every
+        ``args`` of ``arguments``, in order, with the port's priority and queue-full policy
+        applied to each message exactly as those calls would: the messages that fit are queued
+        in one operation (:meth:`MessageQueue.put_many`: ``arguments`` is a list, or an
+        iterator that knows its length); each one beyond the queue's capacity meets the policy.
+        Where one of those calls would raise (``assert``: :class:`QueueFullError`; a raising
+        overflow hook), ``on_error(args, exc)`` is called and the next message goes on, as a
+        caller catching around each call would; without ``on_error`` the exception propagates
+        and the rest are not queued.
+        """
+        spec = self.model.inputs[port]
+        self.input_callable(port, index)  # the same checks of the port and index
+        if spec.kind != "async":
+            return None
+        handler = (
+            getattr(self, spec.handler.__name__)
+            if spec.special == ""
+            else partial(spec.handler, self)
+        )
+        # the function and its instance, not the bound method: one call fewer per message
+        func = getattr(handler, "__func__", None)
+        indexed = partial(handler, index) if func is None else partial(func, self, index)
+        return partial(self._enqueue_many, spec, handler, index, indexed)
+
     def connect_output(self, port: str, index: int, target: Callable[..., Any] | None) -> None:
         """Connect output ``port[index]`` to ``target`` (``None`` disconnects it)."""
         targets = self._targets[port]
@@ -239,12 +287,41 @@ class Component:
     def _enqueue(self, spec: InputSpec, handler: Callable[..., Any], *args: Any) -> None:
         self._put(spec.name, spec.priority, spec.queue_full, handler, args)
 
+    def _enqueue_many(
+        self,
+        spec: InputSpec,
+        handler: Callable[..., Any],
+        index: int,
+        indexed: Callable[..., Any],
+        arguments: Iterable[tuple[Any, ...]],
+        on_error: Callable[[tuple[Any, ...], Exception], None] | None = None,
+    ) -> None:
+        # ``indexed`` is ``partial(handler, index)``: queued with each message's own arguments,
+        # it needs no tuple of (index, *args) per message
+        q = self._queue
+        assert q is not None
+        rest = iter(arguments)
+        room = q.capacity - len(q)
+        if room >= length_hint(rest, room + 1):  # not knowing its length: listed below
+            q.put_many(indexed, rest, spec.name, spec.priority)
+            return
+        items = list(rest)
+        room = max(room, 0)
+        q.put_many(indexed, items[:room], spec.name, spec.priority)
+        for args in items[room:]:  # beyond capacity: the policy, message by message
+            try:
+                self._put(spec.name, spec.priority, spec.queue_full, handler, (index, *args))
+            except Exception as exc:
+                if on_error is None:
+                    raise
+                on_error(args, exc)
+
     def _put(
         self, port: str, priority: int, policy: str, func: Callable[..., Any], args: tuple[Any, ...]
     ) -> None:
         q = self._queue
         assert q is not None
-        if len(q._fifo) + len(q._heap) >= q.capacity:
+        if q._depth >= q.capacity and len(q) >= q.capacity:  # _depth: never below the depth
             if policy == "drop":
                 q.dropped += 1
                 dropped = self.channels.get(DROPPED_CHANNEL)
@@ -328,21 +405,37 @@ class Component:
             await self._serve()
 
     async def _serve(self) -> None:
+        """The active component's task: every queued message, one after the other, until
+        stopped. A run of messages queued together (:meth:`MessageQueue.put_many`) is handled in
+        one loop over its arguments; a message of higher priority arriving meanwhile comes next.
+        A handler that returns an awaitable is awaited before the next message."""
         q = self._queue
         assert q is not None
-        fifo, heap = q._fifo, q._heap
+        heap, blocked, isawaitable = q._heap, self._blocked_on, inspect.isawaitable
         while True:
-            while fifo or heap:
-                func, args, name = q.pop()
-                pending = self._call(func, args, name)
-                if pending is not None:
-                    self._awaiting_handler = True
-                    try:
-                        await pending
-                    finally:
-                        self._awaiting_handler = False
-                if self._blocked_on:
-                    await self._wait_unblocked()
+            while (taken := q.take()) is not None:
+                func, batch, name = taken
+                try:
+                    for args in batch:
+                        try:  # self._call(func, args, name), inlined: this runs per message
+                            result = func(*args)
+                        except Exception as exc:  # a fault in one handler becomes an event
+                            self._fault(name, exc)
+                            result = None
+                        if result is not None and isawaitable(result):
+                            q.settle()
+                            self._awaiting_handler = True
+                            try:
+                                await self._await_handler(result, name)
+                            finally:
+                                self._awaiting_handler = False
+                        if blocked:
+                            q.settle()
+                            await self._wait_unblocked()
+                        if heap and q.preempted():
+                            break
+                finally:
+                    q.settle()
             if self._stopping:
                 return
             await q.wait_message()

@@ -22,7 +22,7 @@ from __future__ import annotations
 import enum
 import functools
 import struct
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -317,12 +317,10 @@ class PortCodec:
         # U32 length in one pack; every message of a batch in one unpack
         self._framed: struct.Struct | None = None
         self._records: struct.Struct | None = None
-        self._lengths: struct.Struct | None = None
         if plain is not None:
             fmt = plain.format[1:]
             self._framed = struct.Struct(">I" + fmt)
             self._records = struct.Struct(">4x" + fmt)
-            self._lengths = struct.Struct(f">I{plain.size}x")
         returns = port_type.__port_returns__
         self.returns = returns
         self._result = _codec_of(returns) if returns is not None else (encode_any, decode_any)
@@ -338,6 +336,12 @@ class PortCodec:
             except struct.error as exc:
                 raise ValueError(f"port {self.port_type.__name__}: {exc}") from None
         return b"".join(enc(v) for (enc, _), v in zip(self._args, args, strict=True))
+
+    @property
+    def framed_struct(self) -> struct.Struct | None:
+        """The struct behind :attr:`framed_packer`: ``framed_struct.pack(framed_struct.size - 4,
+        *args)`` is ``framed_packer(*args)`` (one call fewer); ``None`` for other ports."""
+        return self._framed
 
     @property
     def framed_packer(self) -> Callable[..., bytes] | None:
@@ -367,15 +371,28 @@ class PortCodec:
         are all plain numbers when every message has exactly their size; ``None`` otherwise (then
         :func:`decode_batch`, and :meth:`decode_args` for each body). The header is not read
         (:func:`decode_batch_header`)."""
+        arguments = self.iter_batch_args(data)
+        return None if arguments is None else list(arguments)
+
+    def iter_batch_args(self, data: bytes) -> Iterator[tuple[Any, ...]] | None:
+        """Like :meth:`decode_batch_args`, but an iterator: the batch is checked at once, each
+        message unpacked (in C) only when it is taken, so a batch waiting in a queue is its
+        bytes, not a tuple per message. ``operator.length_hint`` of it is the number of
+        messages left."""
         records = self._records
-        if records is None or self._lengths is None:
+        if records is None:
             return None
         view = memoryview(data)[_HEADER.size :]
-        if len(view) % records.size:
+        size = records.size
+        count, odd = divmod(len(view), size)
+        if odd:
             return None
-        if view and set(self._lengths.iter_unpack(view)) != {(records.size - 4,)}:
-            return None
-        return list(records.iter_unpack(view))
+        # every record's length prefix is its body's size: compared a byte column at a time
+        # (``data[k::size]``, one C operation each) rather than unpacked record by record
+        for k, byte in enumerate(_U32.pack(size - 4), start=_HEADER.size):
+            if data[k::size] != bytes((byte,)) * count:
+                return None
+        return records.iter_unpack(view)
 
     def decode_args(self, data: bytes, offset: int = 0) -> tuple[Any, ...]:
         plain = self._plain

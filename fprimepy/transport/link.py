@@ -16,7 +16,9 @@ How each cross-node connection is carried:
 target input                                  proxy
 ============================================  =================================================
 async                                         one-way; the receiving port's queue-full policy
-                                              applies on arrival
+                                              applies on arrival, per message; a batch is
+                                              queued in one operation
+                                              (:meth:`Component.input_bulk_callable`)
 sync/guarded of an event, telemetry or        one-way (F Prime's hub forwards these one way)
 command-registration pattern
 sync/guarded ``TimeGet``                      the local clock's workstation time plus the offset
@@ -49,10 +51,12 @@ import struct
 import time as _time
 import weakref
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
+from operator import length_hint
 from typing import TYPE_CHECKING, Any
 
+from fprimepy.core.component import BulkInput
 from fprimepy.core.errors import QueueFullError
 from fprimepy.core.fw import CmdReg, Log, ParamValid, PrmGet, Time, TimeGet, Tlm
 from fprimepy.topology.build import Connection, Topology
@@ -100,6 +104,8 @@ _REPLY, _ERROR, _DONE = "reply", "error", "done"
 BATCH = 256
 """The most one-way messages of one connection that leave in one publication."""
 _ONE_WAY_PATTERN_PORTS = (Log, Tlm, CmdReg)
+
+_NO_VALUE: Any = object()  # a call of a one-argument port without its argument
 
 _links: weakref.WeakKeyDictionary[Any, NodeLink] = weakref.WeakKeyDictionary()
 
@@ -183,45 +189,101 @@ class OneWayProxy:
         self.echo = echo
         self._pack = codec.framed_packer
         self.publisher: Any = None
+        self.online = False  # publisher declared and peer present: see refresh()
         self.seq = 0
         self.sent = 0
         self.pending: list[bytes] = []
         self.held: deque[bytes] = deque()
         self.dropped = 0
         self.dropped_reported = 0
+        self.send = self._sender()
+        """What the output port calls (the proxy's ``__call__`` calls it too)."""
 
     def __call__(self, *args: Any) -> None:
-        if self.echo is not None:
-            self.echo(args[0])
-        pack = self._pack
-        if pack is None:
-            body = self.codec.encode_framed(args)
-        else:
-            try:
-                body = pack(*args)
-            except struct.error:
-                body = self.codec.encode_framed(args)  # raises the codec's error
-        pending = self.pending
-        if self.publisher is None or not self.link.present.get(self.peer, False):
-            self.send_pending()  # holds (or drops) what is pending, so the order stays
-            self._offline(body)
-            return
-        pending.append(body)
-        if len(pending) == 1:
-            loop = self.link.loop
-            if loop is None:
-                self.send_pending()
+        self.send(*args)
+
+    def _sender(self) -> Callable[..., None]:
+        """The function behind :attr:`send`: it holds in local variables what stays the same
+        from call to call, so that an async port call costs little more than the hand-written
+        batching of the transport benchmark's bare Zenoh twin."""
+        pack, encode, echo, pending = self._pack, self.codec.encode_framed, self.echo, self.pending
+        framed = self.codec.framed_struct
+        if framed is not None and echo is None and len(self.codec.names) == 1:
+            return self._sender_of_one(framed)
+
+        def send(*args: Any) -> None:
+            if echo is not None:
+                echo(args[0])
+            if pack is None:
+                body = encode(args)
             else:
-                loop.call_soon(self.send_pending)
-        elif len(pending) >= BATCH:
+                try:
+                    body = pack(*args)
+                except struct.error:
+                    body = encode(args)  # raises the codec's error
+            if not self.online:
+                self._away(body)
+                return
+            pending.append(body)
+            count = len(pending)
+            if count == 1:
+                self._schedule()
+            elif count >= BATCH:
+                self.send_pending()
+
+        return send
+
+    def _sender_of_one(self, framed: struct.Struct) -> Callable[..., None]:
+        """:meth:`_sender` for a port of one plain-number argument (the common case): called
+        with exactly one, it makes no tuple of arguments and packs in one C call; called
+        otherwise, the codec raises its error as for any port."""
+        fpack, size, encode = framed.pack, framed.size - 4, self.codec.encode_framed
+        pending = self.pending
+
+        def send(value: Any = _NO_VALUE, /, *more: Any) -> None:
+            if more or value is _NO_VALUE:
+                encode((value, *more) if value is not _NO_VALUE else more)  # raises TypeError
+            try:
+                body = fpack(size, value)
+            except struct.error:
+                body = encode((value,))  # raises the codec's error
+            if not self.online:
+                self._away(body)
+                return
+            pending.append(body)
+            count = len(pending)
+            if count == 1:
+                self._schedule()
+            elif count >= BATCH:
+                self.send_pending()
+
+        return send
+
+    def refresh(self) -> None:
+        """Bring :attr:`online` up to date: the link calls this whenever the publisher or the
+        peer's presence changes, so that a call checks one attribute."""
+        self.online = self.publisher is not None and self.link.present.get(self.peer, False)
+
+    def _away(self, body: bytes) -> None:
+        self.send_pending()  # holds (or drops) what is pending, so the order stays
+        self._offline(body)
+
+    def _schedule(self) -> None:
+        """The first message of this turn: the batch leaves at the end of the turn."""
+        loop = self.link.loop
+        if loop is None:
             self.send_pending()
+        else:
+            loop.call_soon(self.send_pending)
 
     def send_pending(self) -> None:
         """Publish the messages of this turn, or hold or drop them while the peer is away."""
-        bodies, self.pending = self.pending, []
-        if not bodies:
+        pending = self.pending  # the same list always: the senders hold it
+        if not pending:
             return
-        if self.publisher is not None and self.link.present.get(self.peer, False):
+        bodies = pending.copy()
+        pending.clear()
+        if self.online:
             self._put(bodies)
             return
         for body in bodies:
@@ -492,7 +554,7 @@ class NodeLink:
                 self, c, codec, peer, self.offline.get(output_name(c), "buffer"), echo
             )
             self._one_way.append(proxy)
-            return proxy
+            return proxy.send
         if kind is Carriage.TIME:
             mirror = TimeMirror(self, c, peer)
             self._mirrors.append(mirror)
@@ -533,6 +595,7 @@ class NodeLink:
                     proxy.key, congestion_control=zenoh.CongestionControl.BLOCK
                 )
                 self._declared.append(proxy.publisher)
+                proxy.refresh()
             for call in self._queriers():
                 call.querier = session.declare_querier(
                     call.key,
@@ -565,14 +628,16 @@ class NodeLink:
     def _declare_incoming(self, c: Connection) -> None:
         assert self.deployment is not None and self.loop is not None
         session = self.session
-        target = self.deployment.instances[c.target].input_callable(c.target_port, c.target_index)
+        instance = self.deployment.instances[c.target]
+        target = instance.input_callable(c.target_port, c.target_index)
         codec = PortCodec(self._port_type(c))
         name = output_name(c)
         if self._carriage(c) is Carriage.ONE_WAY:
             key = _key(self.prefix, "msg", c)
+            bulk = instance.input_bulk_callable(c.target_port, c.target_index)
 
             def consume(payload: bytes) -> None:
-                self._arrive(name, codec, target, payload)
+                self._arrive(name, codec, target, payload, bulk)
 
             self._declared.append(session.declare_subscriber(key, StreamBridge(self.loop, consume)))
             return
@@ -608,42 +673,72 @@ class NodeLink:
             return encode_reply_error(f"{type(exc).__name__}: {exc}")
 
     def _arrive(
-        self, name: str, codec: PortCodec, target: Callable[..., Any], payload: bytes
+        self,
+        name: str,
+        codec: PortCodec,
+        target: Callable[..., Any],
+        payload: bytes,
+        bulk: BulkInput | None = None,
     ) -> None:
-        # plain-number arguments: every message decoded at once; otherwise body by body
-        decode: Callable[[bytes], tuple[Any, ...]] | None = None
-        messages: list[Any] | None
+        """Deliver one publication (a batch) of connection ``name``: to an async input, the whole
+        batch in one queue operation (``bulk``); otherwise message by message."""
+        # plain-number arguments: every message checked at once and unpacked when it is taken
+        # (from the queue); otherwise body by body
+        plain: Iterator[tuple[Any, ...]] | None
+        bodies: list[bytes] = []
         try:
             epoch, first_seq = decode_batch_header(payload)
-            messages = codec.decode_batch_args(payload)
-            if messages is None:
-                messages, decode = decode_batch(payload).bodies, codec.decode_args
+            plain = codec.iter_batch_args(payload)
+            if plain is None:
+                bodies = decode_batch(payload).bodies
         except WireError as exc:
             self._report("DELIVERY_FAULT", name, f"undecodable message: {exc}")
             return
-        count = len(messages)
+        count = len(bodies) if plain is None else length_hint(plain)
+        skip = 0
         last = self._last_seq.get(name)
         if last is not None and last[0] == epoch:
-            skip = last[1] + 1 - first_seq
-            if skip > 0:
-                messages = messages[skip:]  # duplicates
-            elif skip < 0 and self.monitor is not None:
-                self.monitor.MESSAGES_LOST(self.node, -skip, name[:120])
-        if not messages:
+            skip = max(last[1] + 1 - first_seq, 0)  # duplicates
+            if last[1] + 1 < first_seq and self.monitor is not None:
+                self.monitor.MESSAGES_LOST(self.node, first_seq - last[1] - 1, name[:120])
+        if skip >= count:
             return
         self._last_seq[name] = (epoch, first_seq + count - 1)
-        self.received += len(messages)
-        message: Any  # a tuple of arguments, or a body to decode
-        for message in messages:
-            try:
-                target(*(message if decode is None else decode(message)))
-            except QueueFullError as exc:
+        self.received += count - skip
+
+        def fault(exc: Exception) -> None:
+            if isinstance(exc, QueueFullError):
                 self.rejected += 1
                 self._report("QUEUE_FULL_ON_ARRIVAL", name, str(exc))
-            except WireError as exc:
+            elif isinstance(exc, WireError):
                 self._report("DELIVERY_FAULT", name, f"undecodable message: {exc}")
-            except Exception as exc:
+            else:
                 self._report("DELIVERY_FAULT", name, f"{type(exc).__name__}: {exc}")
+
+        arguments: Iterable[tuple[Any, ...]]
+        if plain is not None:
+            for _ in range(skip):  # duplicates
+                next(plain)
+            arguments = plain
+        else:
+            decoded = []
+            for body in bodies[skip:]:
+                try:
+                    decoded.append(codec.decode_args(body))
+                except WireError as exc:
+                    fault(exc)
+            arguments = decoded
+        if bulk is not None:
+            try:
+                bulk(arguments, lambda _args, exc: fault(exc))
+            except Exception as exc:  # a bug, reported as the message-by-message path would
+                fault(exc)
+            return
+        for args in arguments:
+            try:
+                target(*args)
+            except Exception as exc:
+                fault(exc)
 
     def _report(self, event: str, connection: str, error: str) -> None:
         if self.monitor is not None:
@@ -662,6 +757,9 @@ class NodeLink:
         if node == self.node or self.present.get(node, False) == up:
             return
         self.present[node] = up
+        for proxy in self._one_way:
+            if proxy.peer == node:
+                proxy.refresh()
         returned = up and node in self._appeared
         self._appeared.add(node)
         if self._presence_changed is not None:
@@ -772,6 +870,7 @@ class NodeLink:
         self._declared.clear()
         for proxy in self._one_way:
             proxy.publisher = None
+            proxy.refresh()
         for call in self._queriers():
             call.querier = None
         session, self.session = self.session, None

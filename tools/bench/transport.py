@@ -11,15 +11,21 @@ baseline by :func:`harness.compare` (baseline then ours, then ours then baseline
   U32 messages, each from the first send to the receiver's handling of the last one, confirmed by
   a message back. Ours: an async port call per message from ``a`` to a component of ``b``
   (fprimepy packs up to :data:`BATCH` = 256 messages of one turn of the loop into one
-  publication; the receiving handler runs from the component's queue). Baseline, the *same batching and encoding* done by hand: a ``send(value)`` per message
-  that packs the U32 big-endian with ``struct`` (as fprimepy's codec does) and publishes every 256
-  as one ``put``; the peer's subscriber callback unpacks each U32 and calls a handler per message.
-  ``throughput_ratio`` = ours / baseline, target >= 0.5.
+  publication; node ``b`` queues each publication on the component's queue in one operation,
+  unpacking each message when its handler runs). Baseline, the *same batching and encoding*
+  done by hand: a ``send(value)`` per message that packs the U32 big-endian with ``struct`` (as
+  fprimepy's codec does) and publishes every 256 as one ``put``; the peer's subscriber callback
+  unpacks each U32 and calls a handler per message.
+  ``throughput_ratio`` = ours / baseline, target >= 0.5. Measured on 2 shared vCPUs (load
+  average 2.5 to 4.7), ``--reps 3``, seven runs: 0.37 to 0.74, median 0.50 (ours 380k to 615k
+  msg/s; the baseline, 780k to 1.5M, moves with the load more than ours); it was 0.12 when
+  each message was queued on its own.
 * ``throughput_unbatched`` (msg/s): ours again against bare Zenoh with one ``put`` per message (the
   baseline this benchmark used to have; shown for reference, no target).
 * ``rtt`` (ms, lower is better): median round trip, over ``--calls`` calls, of a sync port call
   with a U32 result from ``a`` to ``b``, against a bare blocking Zenoh ``get`` answered in the
   peer's queryable callback. ``rtt_ratio`` = ours / baseline, target <= 2; ``rtt_ms`` is ours.
+  Measured in the same runs: 1.3 to 1.8, median 1.65 (ours 0.64 to 0.74 ms).
 
 The last line printed is one JSON object (:func:`harness.print_summary`)::
 
