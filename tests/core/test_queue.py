@@ -146,7 +146,7 @@ class Chain(ActiveComponent):
 async def test_an_active_component_handles_a_run_in_order_with_priority_and_faults() -> None:
     chain = Chain("chain", queue_size=10)
     faults: list[Any] = []
-    chain._fault = lambda name, exc: faults.append((name, str(exc)))  # type: ignore[method-assign]
+    chain._fault = lambda handler, exc: faults.append((handler, str(exc)))  # type: ignore[method-assign]
     bulk = chain.input_bulk_callable("normal")
     slow = chain.input_bulk_callable("slow")
     assert bulk is not None and slow is not None

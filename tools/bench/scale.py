@@ -74,6 +74,11 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
+
+from harness import Comparison, Load, add_reps_argument, compare, print_summary  # noqa: E402
+
 VENV_BIN = Path(sys.executable).parent
 FPRIMEPY = str(VENV_BIN / "fprimepy") if (VENV_BIN / "fprimepy").exists() else "fprimepy"
 SIZES = (5, 10, 20, 30)
@@ -260,7 +265,77 @@ def reaction_child(folder: Path, changes: int) -> None:
 # one size
 
 
-def measure(n: int, args: argparse.Namespace, work: Path) -> Result:
+def compare_realizability(
+    n: int, project: Path, folder: Path, args: argparse.Namespace
+) -> tuple[str, Comparison]:
+    """``realizability/nN``: ``fprimepy synth PROJECT --realizability-only`` (the whole process:
+    start-up, compile, BDD build, fixpoint) against ``slugs --sysInitRoboticsSemantics`` on the
+    project's slugsin export when a ``slugs`` is on PATH, else omega (``qinit = \\A \\A``, the
+    robotics semantics) on its JSON export, also a whole process (start-up, reading the game,
+    BDD build, fixpoint); ``--reps`` interleaved repetitions of each.
+
+    Raises:
+        RuntimeError: if a run fails, times out, or the two verdicts differ.
+    """
+    timeout = float(args.timeout)
+    slugs = shutil.which("slugs")
+    if slugs is not None:
+        game = folder / f"{NAME}.slugsin"
+        baseline_argv = [slugs, "--sysInitRoboticsSemantics", str(game)]
+    else:
+        game = folder / f"{NAME}.json"
+        baseline_argv = [
+            sys.executable,
+            str(HERE / "synth.py"),
+            "--worker",
+            "omega-file",
+            str(game),
+            "robotics",
+        ]
+    exported = run_child(
+        [FPRIMEPY, "spec", "compile", str(project), "--format", game.suffix[1:], "-o", str(game)],
+        timeout,
+        folder,
+    )
+    if exported.rc != 0:
+        raise RuntimeError(f"export for the baseline: exit {exported.rc}: {exported.tail()}")
+    verdicts: dict[str, bool] = {}
+
+    def run(side: str, argv: Sequence[str]) -> float:
+        child = run_child(argv, timeout, folder)
+        if child.timed_out or child.rc not in ((0, 3) if side == "ours" else (0,)):
+            raise RuntimeError(f"{side}: exit {child.rc}: {child.tail()}")
+        if side == "ours":
+            verdict = child.rc == 0
+        elif slugs is not None:
+            verdict = "Specification is realizable" in child.out
+        else:
+            verdict = '"omega_realizable": true' in child.out
+        if verdicts.setdefault(side, verdict) != verdict:
+            raise RuntimeError(f"{side} changed its verdict between repetitions")
+        return child.seconds
+
+    name = f"realizability/n{n}"
+    ours_argv = [FPRIMEPY, "synth", str(project), "--realizability-only"]
+    found = compare(
+        {
+            name: (
+                "s",
+                lambda: run("baseline", baseline_argv),
+                lambda: run("ours", ours_argv),
+            )
+        },
+        args.reps,
+        progress=lambda text: print(f"  n={n} {text}", flush=True),
+    )
+    if verdicts.get("baseline") != verdicts.get("ours"):
+        raise RuntimeError(f"verdicts differ: baseline {verdicts.get('baseline')}, ours {verdicts}")
+    return name, found[name]
+
+
+def measure(
+    n: int, args: argparse.Namespace, work: Path, comparisons: dict[str, Comparison]
+) -> Result:
     folder = work / f"n{n}"
     patrol = args.patrol if args.patrol != "auto" else ("all" if n < AUTO_THIRD_FROM else "third")
     project, regions, goals = write_project(folder / "project", n, patrol)
@@ -301,6 +376,12 @@ def measure(n: int, args: argparse.Namespace, work: Path) -> Result:
     )
     real = phase("realizability_s", [fp, "synth", str(project), "--realizability-only"], (0, 3))
     result["realizable"] = None if real is None else real.rc == 0
+    result["realizability_baseline"] = "slugs" if shutil.which("slugs") else "omega"
+    try:
+        name, comparison = compare_realizability(n, project, folder, args)
+        comparisons[name] = comparison
+    except RuntimeError as error:
+        notes.append(f"realizability comparison: {error}")
     result["slugsin_roundtrip"] = None
     result["slugs_s"] = None
     if exported is not None:
@@ -468,6 +549,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--max-states", type=int, default=1_000_000, help="for synth_s")
     parser.add_argument("--keep", metavar="DIR", help="write the projects here and keep them")
     parser.add_argument("--reaction-child", metavar="DIR", help=argparse.SUPPRESS)
+    add_reps_argument(parser)
     args = parser.parse_args(argv)
     if args.reaction_child:
         reaction_child(Path(args.reaction_child), args.changes)
@@ -478,12 +560,16 @@ def main(argv: Sequence[str] | None = None) -> None:
         parser.error(f"--sizes is a comma-separated list of integers, not {args.sizes!r}")
     if not sizes or min(sizes) < 2:
         parser.error("--sizes: every N is at least 2")
+    if args.reps < 3:
+        parser.error(f"--reps: at least 3 interleaved repetitions, not {args.reps}")
+    load_start = Load.now()
     results: list[Result] = []
+    comparisons: dict[str, Comparison] = {}
     with tempfile.TemporaryDirectory(prefix="fprimepy-scale-") as tmp:
         work = Path(args.keep) if args.keep else Path(tmp)
         for n in sizes:
             try:
-                results.append(measure(n, args, work))
+                results.append(measure(n, args, work, comparisons))
             except Exception as error:  # a broken size is a note, never a crash
                 results.append({"n": n, "regions": n * n, "notes": [f"bench error: {error!r}"]})
             print(json.dumps(results[-1]), flush=True)
@@ -496,7 +582,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     for r in results:
         for note in r.get("notes", []):
             print(f"note n={r['n']}: {note}")
-    print(json.dumps({"bench": "scale", "patrol": args.patrol, "results": results}))
+    print_summary("scale", comparisons, load_start, args.reps, patrol=args.patrol, results=results)
 
 
 if __name__ == "__main__":

@@ -33,9 +33,11 @@ semantics, as in ``reference/synthesis.md``):
 * fprimepy's explicit strategy (first repetition only, no omega counterpart; ``states``,
   ``explicit_s``): ``Solution.strategy()`` as fprimepy computes it, capped at ``--max-states``
   states and ``--max-transitions`` transitions, a budget of enumerated work rather than seconds,
-  so that ``states`` is the same on every machine, however loaded: past the cap (GenBuf 10/20,
-  AMBA 2-3, whose explicit strategies explode in slugs and omega too) ``states`` is null and the
-  row's notes say so.
+  so that ``states`` is the same on every machine, however loaded: past the cap ``states`` is
+  null and the row's notes say so. Measured: grid 16x16 1,902 states (slugs 3,173), GenBuf 5
+  6,855 (slugs 7,553), AMBA 2 18,981 in about 80 s (slugs 22,506); GenBuf 10 passes the
+  25,000 states of the default cap (more than 179,693 states at 5 M transitions; slugs's
+  explodes too), as do GenBuf 20 and AMBA 3.
 * slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
   as a whole process (parsing and BDD build included, so a little in slugs's disfavour), against
   fprimepy's ``build_s + solve_s``; in the round robin after omega.
@@ -45,8 +47,9 @@ counts alike, however long it runs), ``strategy_ratio_geomean`` and ``relation_r
 Target: each below 1 (fprimepy faster than omega on the same BDD library).
 
 The default games are a representative subset that keeps a default run within a few minutes on a
-2-core machine (about 3 minutes): every family (AMBA 1, GenBuf 5 and 10, the grids 4x4, 8x8,
-16x16, and the unrealizable grid), without AMBA 2-3 and GenBuf 20. There, one omega process of
+2-core machine (about 6 minutes, half of it the explicit strategies of AMBA 2 and GenBuf 10):
+every family (AMBA 1 and 2, GenBuf 5 and 10, the grids 4x4, 8x8, 16x16, and the unrealizable
+grid), without AMBA 3 and GenBuf 20. There, one omega process of
 AMBA 3 took 66 s to solve and 324 s for its transducer, and fprimepy's explicit enumeration of
 GenBuf 20 overran its 20 s budget to 123 s, so three repetitions of the whole corpus take well
 over half an hour. ``--games '*'`` runs it all (with a larger ``--timeout`` for AMBA 3's
@@ -90,6 +93,7 @@ CORPUS = shared_path("corpus", "gr1")
 
 DEFAULT_GAMES = (
     "amba_ahb_realizable_amba_ahb_1",
+    "amba_ahb_realizable_amba_ahb_2",
     "gen_buf_realizable_5_genbuf",
     "gen_buf_realizable_10_genbuf",
     "grid_4x4_k2",
@@ -141,7 +145,9 @@ def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_transitions
     _emit(explicit_s=time.perf_counter() - start, states=states)
 
 
-def _worker_omega(name: str) -> None:
+def _worker_omega(path: Path, semantics: str = "standard") -> None:
+    """omega on the JSON game ``path``: ``qinit`` ``\\A \\E`` (standard: slugs's default) or
+    ``\\A \\A`` (robotics: every state satisfying both initial conditions must win)."""
     import dd.cudd
     from omega.games import gr1
     from omega.symbolic.temporal import Automaton
@@ -151,7 +157,7 @@ def _worker_omega(name: str) -> None:
     from fprimepy.synth.backend import Backend
     from fprimepy.synth.symbolic import FormulaBuilder, conjoin
 
-    game = read_game_json(CORPUS / f"{name}.json")
+    game = read_game_json(path)
     start = time.perf_counter()
     aut = Automaton()
     aut.declare_variables(**{v: "bool" for v in (*game.env_vars, *game.sys_vars)})
@@ -164,11 +170,14 @@ def _worker_omega(name: str) -> None:
 
     aut.init["env"] = part("env_init")
     aut.init["sys"] = part("sys_init")
+    if semantics == "robotics":  # omega's \A \A asks for TRUE as the system's initial condition
+        aut.init["env"] = aut.init["env"] & aut.init["sys"]
+        aut.init["sys"] = aut.true
     aut.action["env"] = part("env_safety")
     aut.action["sys"] = part("sys_safety")
     aut.win["<>[]"] = [~build.build(c.formula) for c in game.env_liveness] or [aut.false]
     aut.win["[]<>"] = [build.build(c.formula) for c in game.sys_liveness] or [aut.true]
-    aut.qinit = r"\A \E"
+    aut.qinit = r"\A \A" if semantics == "robotics" else r"\A \E"
     aut.moore = False
     aut.plus_one = False
     build_s = time.perf_counter() - start
@@ -266,9 +275,9 @@ def main() -> None:
     parser.add_argument(
         "--max-transitions",
         type=int,
-        default=250_000,
-        help="explicit enumeration budget, with --max-states (GenBuf 5: 13,742 states, 111,233 "
-        "transitions)",
+        default=2_000_000,
+        help="explicit enumeration budget, with --max-states (AMBA 2: 18,981 states, 1,361,536 "
+        "transitions; GenBuf 10 passes 25,000 states first)",
     )
     args = parser.parse_args()
     if args.worker:
@@ -276,8 +285,10 @@ def main() -> None:
         if tool == "fprimepy":
             explicit, max_states, max_transitions = args.worker[2:5]
             _worker_fprimepy(name, explicit == "1", int(max_states), int(max_transitions))
+        elif tool == "omega-file":  # tools/bench/scale.py's baseline: a JSON export, a semantics
+            _worker_omega(Path(name), args.worker[2])
         else:
-            _worker_omega(name)
+            _worker_omega(CORPUS / f"{name}.json")
         return
     if args.reps < 3:
         parser.error(f"--reps: at least 3 interleaved repetitions, not {args.reps}")
