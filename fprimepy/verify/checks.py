@@ -17,10 +17,13 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from functools import partial
+from functools import cached_property, partial
+
+import numpy as np
 
 from fprimepy.errors import InputError
 from fprimepy.logic.automaton import Automaton
+from fprimepy.logic.formula import Formula
 from fprimepy.logic.game import Conjunct, GR1Game
 from fprimepy.logic.types import Semantics, StateId, VarName
 from fprimepy.verify.coverage import Missing, admitted, missing_among, missing_valuations
@@ -44,29 +47,39 @@ State = Mapping[VarName, bool]
 
 @dataclass(frozen=True)
 class _Part:
-    """A game part compiled for evaluation."""
+    """A game part compiled for evaluation (each evaluator compiled on first use)."""
 
     conjuncts: tuple[Conjunct, ...]
-    evaluators: tuple[Evaluator, ...]
+    supports: tuple[tuple[frozenset[VarName], frozenset[VarName]], ...]
     current: frozenset[VarName]
     nxt: frozenset[VarName]
-    whole: Evaluator
 
     @staticmethod
     def of(conjuncts: tuple[Conjunct, ...]) -> _Part:
-        cur: set[VarName] = set()
-        nxt: set[VarName] = set()
+        supports = []
         for c in conjuncts:
             a, b = mentioned(c.formula)
-            cur |= a
-            nxt |= b
-        return _Part(
-            conjuncts,
-            tuple(compile_formula(c.formula) for c in conjuncts),
-            frozenset(cur),
-            frozenset(nxt),
-            compile_conjunction([c.formula for c in conjuncts]),
-        )
+            supports.append((frozenset(a), frozenset(b)))
+        cur = frozenset().union(*(a for a, _ in supports))
+        nxt = frozenset().union(*(b for _, b in supports))
+        return _Part(conjuncts, tuple(supports), cur, nxt)
+
+    @cached_property
+    def whole(self) -> Evaluator:
+        return compile_conjunction([c.formula for c in self.conjuncts])
+
+    @cached_property
+    def evaluators(self) -> tuple[Evaluator, ...]:
+        return tuple(compile_formula(c.formula) for c in self.conjuncts)
+
+    @cached_property
+    def groups(self) -> tuple[tuple[tuple[VarName, ...], tuple[VarName, ...], Evaluator], ...]:
+        """The conjuncts grouped by the variables they read, each group compiled as one
+        conjunction: ``(current, next, evaluator)`` (a grid's 400 moves read the same bits)."""
+        by_support: dict[tuple[tuple[VarName, ...], tuple[VarName, ...]], list[Formula]] = {}
+        for c, (a, b) in zip(self.conjuncts, self.supports, strict=True):
+            by_support.setdefault((tuple(sorted(a)), tuple(sorted(b))), []).append(c.formula)
+        return tuple((a, b, compile_conjunction(fs)) for (a, b), fs in by_support.items())
 
     def holds(self, cur: State, nxt: State) -> bool:
         return self.whole(cur, nxt)
@@ -76,6 +89,13 @@ class _Part:
             return []
         pairs = zip(self.conjuncts, self.evaluators, strict=True)
         return [c for c, ev in pairs if not ev(cur, nxt)]
+
+    def satisfying(self, graph: Transitions) -> Mask:
+        """Which of ``graph``'s transitions satisfy the whole part, a group at a time."""
+        ok = np.ones(len(graph.src), dtype=np.bool_)
+        for cur, nxt, evaluator in self.groups:
+            ok &= graph.satisfying(evaluator, cur, nxt)
+        return ok
 
 
 class _Checker:
@@ -232,32 +252,58 @@ class _Checker:
     # -- 2 and 3. moves and safety --------------------------------------------------------------
 
     def explore(self, initial: Sequence[StateId]) -> tuple[list[StateId], list[tuple[int, int]]]:
-        """Reachable states and the transitions the environment's safety allows; safety checked."""
+        """Reachable states and the transitions the environment's safety allows; safety checked.
+
+        The safety parts are evaluated on arrays (:class:`~fprimepy.verify.graphs.Transitions`):
+        first over every transition of the states reachable along any successor, then the
+        breadth-first search keeps those the environment's safety allows (with parents, for the
+        traces), and the system's safety is reported on those, transition by transition.
+        """
+        states = self.aut.states
         seen = set(initial)
+        candidates_order = list(dict.fromkeys(initial))
+        k = 0
+        while k < len(candidates_order):
+            for t in states[candidates_order[k]].successors:
+                if t not in seen:
+                    seen.add(t)
+                    candidates_order.append(t)
+            k += 1
+        candidates = [(s, t) for s in candidates_order for t in states[s].successors]
+        names = (*self.game.env_vars, *self.game.sys_vars)
+        graph = Transitions.of(candidates_order, candidates, self.values, names)
+        allowed = self.env_safety.satisfying(graph).tolist()
+        safe = self.sys_safety.satisfying(graph).tolist()
+        first = {}
+        position = 0
+        for s in candidates_order:
+            first[s] = position
+            position += len(states[s].successors)
         self.parent = dict.fromkeys(initial)
+        reached = set(initial)
         order: list[StateId] = []
         edges: list[tuple[int, int]] = []
-        queue = deque(initial)
+        queue = deque(dict.fromkeys(initial))
         while queue:
             s = queue.popleft()
             order.append(s)
-            cur = self.values[s]
-            for t in self.aut.states[s].successors:
-                nxt = self.values[t]
-                if not self.env_safety.holds(cur, nxt):
+            for offset, t in enumerate(states[s].successors):
+                index = first[s] + offset
+                if not allowed[index]:
                     continue
                 edges.append((s, t))
-                for c in self.sys_safety.violated(cur, nxt):
-                    self.report(
-                        Problem(
-                            "sys_safety_violation",
-                            f"transition {s} -> {t} violates the system's safety",
-                            states=(s, t),
-                            origin=c.origin,
+                if not safe[index]:
+                    for c in self.sys_safety.violated(self.values[s], self.values[t]):
+                        self.report(
+                            Problem(
+                                "sys_safety_violation",
+                                f"transition {s} -> {t} violates the system's safety",
+                                states=(s, t),
+                                origin=c.origin,
+                            )
                         )
-                    )
-                if t not in seen:
-                    seen.add(t)
+                if t not in reached:
+                    reached.add(t)
                     self.parent[t] = s
                     queue.append(t)
         return order, edges

@@ -13,7 +13,7 @@ algorithm for finding strongly connected components", Inf. Process. Lett. 116(1)
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
@@ -58,6 +58,10 @@ class Transitions:
     dst: npt.NDArray[np.int32]
     names: tuple[VarName, ...]
     bits: npt.NDArray[np.bool_]
+    _distinct_cache: dict[
+        tuple[tuple[VarName, ...], tuple[VarName, ...]],
+        tuple[npt.NDArray[np.int64], npt.NDArray[np.intp]],
+    ] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @staticmethod
     def of(
@@ -80,6 +84,20 @@ class Transitions:
         weights = np.left_shift(np.int64(1), np.arange(len(variables), dtype=np.int64))
         chosen = self.bits[:, [column[v] for v in variables]].astype(np.int64)
         return np.asarray(chosen @ weights, dtype=np.int64)
+
+    def _distinct(
+        self, cur: tuple[VarName, ...], nx: tuple[VarName, ...]
+    ) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.intp]]:
+        """The distinct codes of ``cur`` (state left) and ``nx`` (state entered) over the
+        transitions, and each transition's index among them: made once per pair of variable
+        lists (the 400 goals "visit r" of a grid mission all read the same region bits)."""
+        key = (cur, nx)
+        found = self._distinct_cache.get(key)
+        if found is None:
+            codes = (self._codes(cur)[self.src] << len(nx)) | self._codes(nx)[self.dst]
+            distinct, inverse = np.unique(codes, return_inverse=True)
+            found = self._distinct_cache[key] = (distinct, inverse.reshape(-1))
+        return found
 
     def satisfying(
         self,
@@ -105,14 +123,13 @@ class Transitions:
                 dtype=np.bool_,
                 count=len(self.src),
             )
-        codes = (self._codes(cur)[self.src] << len(nx)) | self._codes(nx)[self.dst]
-        distinct, inverse = np.unique(codes, return_inverse=True)
+        distinct, inverse = self._distinct(tuple(cur), tuple(nx))
         results = np.empty(len(distinct), dtype=np.bool_)
         for k, code in enumerate(distinct.tolist()):
             now = {v: bool((code >> (len(nx) + b)) & 1) for b, v in enumerate(cur)}
             then = {v: bool((code >> b) & 1) for b, v in enumerate(nx)}
             results[k] = holds(now, then)
-        return np.asarray(results[inverse.reshape(-1)], dtype=np.bool_)
+        return np.asarray(results[inverse], dtype=np.bool_)
 
     def fair_components(self, avoiding: Mask, marks: Sequence[Mask]) -> list[tuple[StateId, ...]]:
         """The components of the transitions ``avoiding`` that hold a cycle on which every mark
