@@ -2,7 +2,7 @@
 
     .venv/bin/python tools/bench/scale.py [--sizes 5,10,20,30] [--timeout 300] [--changes 100]
                                           [--patrol auto|all|third] [--max-states 1000000]
-                                          [--keep DIR]
+                                          [--reps 3] [--keep DIR]
 
 For each N a mission project is written into a temporary folder: a map of N x N disjoint 10 m
 squares ``r_I_J`` (``I`` the row, ``J`` the column), the options that make big maps practical
@@ -13,11 +13,8 @@ with the assumption ``Infinitely often not person``), one obstacle cell in the m
 always avoided (``Always not r_M_M``, a sentence, not a map obstacle) and a patrol: ``Visit all
 cells``, where ``cells`` is every region but the obstacle (``--patrol all``) or every third one of
 them (``--patrol third``). The default ``--patrol auto`` is ``all`` below N = 30 and ``third``
-from N = 30 on. Measured on a loaded 2-core machine: the full patrol's explicit strategy takes
-some 135 s to synthesize at N = 20 (``realizability_s`` about 8 s; 16 N^2 + 1 states, time about
-quadratic in them), and at N = 30 even every third region (300 goals, 13,457 states) takes some
-290 s, just under the default timeout; the full N = 30 patrol (899 goals) was not run, as it
-would exceed it. Each result says which in ``patrol`` and ``goals``.
+from N = 30 on (the full N = 30 patrol, 899 goals, is not run by default). Each result says which
+in ``patrol`` and ``goals``.
 
 Every phase runs the real CLI in a child process, as a user would (``fprimepy`` of the
 virtualenv), and is timed on the wall clock; each child's peak RSS comes from ``os.wait4``
@@ -25,7 +22,12 @@ virtualenv), and is timed on the wall clock; each child's peak RSS comes from ``
 
 * ``compile_s``: ``fprimepy spec check PROJECT`` (load, parse, lower to the GR(1) game);
 * ``export_s``: ``fprimepy spec compile PROJECT --format slugsin -o FILE``;
-* ``realizability_s``: ``fprimepy synth PROJECT --realizability-only``;
+* ``realizability_s``: ``fprimepy synth PROJECT --realizability-only``; and the figure
+  ``realizability/nN`` (``--reps`` interleaved repetitions, :func:`harness.compare`): that command
+  as a whole process against a baseline also run as a whole process: ``slugs
+  --sysInitRoboticsSemantics`` on the slugsin export when a ``slugs`` is on PATH, else omega
+  (``tools/bench/synth.py``'s worker, ``qinit = \\A \\A``: the robotics semantics) on the JSON
+  export, which starts from the compiled game (no map, no parsing) and so is favoured;
 * ``slugsin_realizability_s``: ``fprimepy synth --slugsin FILE --realizability-only --semantics
   robotics`` (a .slugsin carries no semantics, so the project's is given); ``slugsin_roundtrip``
   is true when both answers (exit 0 realizable, 3 unrealizable) agree; ``slugs_s`` times a
@@ -47,6 +49,19 @@ virtualenv), and is timed on the wall clock; each child's peak RSS comes from ``
 user runs (``fprimepy generate`` compiles, synthesizes and verifies itself). ``peak_rss_mb`` is
 the largest peak RSS of the children of that size; ``rss_mb`` gives it per phase. A phase that
 fails or exceeds ``--timeout`` seconds gives null and a line in ``notes``, never a crash.
+
+Measured on the 2-core machine with the test suite running beside it (load 2-4), 2026-12-17:
+
+=====  =======  ========  =========  ======  ========  =================  ===================
+N      goals    compile   realiz.    states  total_s   reaction median    realizability ratio
+=====  =======  ========  =========  ======  ========  =================  ===================
+20     399      4.4 s     10.3 s     6,401   46.1 s    0.28 ms            0.23 against omega
+30     300      3.7 s     27.9 s     13,457  61.4 s    0.35 ms            0.15 against omega
+=====  =======  ========  =========  ======  ========  =================  ===================
+
+(before the verifier's and the enumeration's rework: N = 20 145.8 s, N = 30 270.6 s in all.)
+Against slugs built from its public source, interleaved, same load: N = 30 median 12.6 s ours
+against 13.8 s slugs, N = 20 9.0 s against 13.8 s.
 
 The issue's targets: N = 20 ``total_s`` under 60 s and ``reaction_median_ms`` under 5; N = 30
 present. Before the JSON the growth of each phase between consecutive sizes is printed; the last
