@@ -104,13 +104,17 @@ class SymbolicGame:
     (assumptions ``J^e_i``) and ``sys_goals`` (guarantees ``J^s_j``) are transition formulas. A
     conjunct written over current values only (a state formula ``J``: "infinitely often J") holds
     on a transition either from a ``J`` state or into one; both readings define the same winning
-    region, but not the same strategy. A guarantee over the system's variables only (a region to
-    visit) is read on the state entered: the system's own move reaches it, and the goal counter
-    moves on at once (grid 16x16: 1,574 states against 3,580). A guarantee that reads an
-    environment variable, and every assumption, is read on the state left, as slugs does: the
-    system cannot choose the environment's next values, and moving into ``J`` splits every layer by
-    the environment's moves (GenBuf 5: 6,855 states against 13,742). ``sys_trans_parts`` keeps the
-    conjuncts of ``sys_trans`` (for partitioned image computations).
+    region, but not the same strategy. A conjunct over its own player's variables only (a region
+    the system is to visit, a door the environment is to open) is read on the state entered: that
+    player's own move reaches it, and the goal counter moves on at once. A conjunct that reads the
+    other player's variables is read on the state left, as slugs reads them all: its owner cannot
+    choose the other's next values, and moving into ``J`` would split every layer by them.
+    Measured (explicit states, slugs's in brackets): grid 16x16 1,541 (3,173), GenBuf 5 6,855
+    (7,553); with every state guarantee read on the state entered GenBuf 5 had more than 11,000.
+    On a 30 x 30 grid mission an assumption over a sensor read on the state left cost 50 % more
+    ``X`` iterations (39,977 against 26,471).
+
+    ``sys_trans_parts`` keeps the conjuncts of ``sys_trans`` (for partitioned image computations).
     """
 
     backend: Backend
@@ -198,8 +202,8 @@ def build_symbolic(
         found = variables(f)
         if any(primed for _, primed in found):
             return builder.build(f)
-        reads_env = any(name in env_names for name, _ in found)
-        return builder.build(f, primed=guarantee and not reads_env)
+        own = {name in env_names for name, _ in found} <= {not guarantee}
+        return builder.build(f, primed=own)
 
     env_trans_parts = part("env_safety")
     sys_trans_parts = part("sys_safety")

@@ -21,9 +21,14 @@ def test_a_state_guarantee_reading_the_environment_is_read_in_the_state_left() -
     assert g.sys_goals == (g.bdd.var("a") | g.bdd.var("e"),)
 
 
-def test_a_state_assumption_is_read_in_the_state_left() -> None:
+def test_a_state_assumption_over_environment_variables_is_read_in_the_state_entered() -> None:
     g = build_symbolic(make_game("e", "a", sys_liveness=("a",), env_liveness=("!e",)))
-    assert g.env_goals == (~g.bdd.var("e"),)
+    assert g.env_goals == (~g.bdd.var("e'"),)
+
+
+def test_a_state_assumption_reading_the_system_is_read_in_the_state_left() -> None:
+    g = build_symbolic(make_game("e", "a", sys_liveness=("a",), env_liveness=("!e | a",)))
+    assert g.env_goals == (~g.bdd.var("e") | g.bdd.var("a"),)
 
 
 def test_goal_with_a_next_value_stays_a_transition_formula() -> None:

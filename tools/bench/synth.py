@@ -34,8 +34,8 @@ semantics, as in ``reference/synthesis.md``):
   ``explicit_s``): ``Solution.strategy()`` as fprimepy computes it, capped at ``--max-states``
   states and ``--max-transitions`` transitions, a budget of enumerated work rather than seconds,
   so that ``states`` is the same on every machine, however loaded: past the cap ``states`` is
-  null and the row's notes say so. Measured: grid 16x16 1,902 states (slugs 3,173), GenBuf 5
-  6,855 (slugs 7,553), AMBA 2 18,981 in about 80 s (slugs 22,506); GenBuf 10 passes the
+  null and the row's notes say so. Measured: grid 16x16 1,541 states (slugs 3,173), GenBuf 5
+  6,855 (slugs 7,553), AMBA 2 18,871 in 65-210 s by load (slugs 22,506); GenBuf 10 passes the
   25,000 states of the default cap (more than 179,693 states at 5 M transitions; slugs's
   explodes too), as do GenBuf 20 and AMBA 3.
 * slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
@@ -270,13 +270,13 @@ def main() -> None:
         help="glob over the corpus's game names ('*': all; default: a representative subset)",
     )
     add_reps_argument(parser)
-    parser.add_argument("--timeout", type=float, default=180.0, help="seconds per process")
+    parser.add_argument("--timeout", type=float, default=400.0, help="seconds per process")
     parser.add_argument("--max-states", type=int, default=25000)
     parser.add_argument(
         "--max-transitions",
         type=int,
         default=2_000_000,
-        help="explicit enumeration budget, with --max-states (AMBA 2: 18,981 states, 1,361,536 "
+        help="explicit enumeration budget, with --max-states (AMBA 2: 18,871 states, 1,361,792 "
         "transitions; GenBuf 10 passes 25,000 states first)",
     )
     args = parser.parse_args()
