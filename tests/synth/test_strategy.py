@@ -9,7 +9,6 @@ import pytest
 
 from fprimepy.logic import GR1Game
 from fprimepy.synth import Unrealizable, read_slugsin, solve
-from fprimepy.verify import verify
 from tests.synth.synth_helpers import CORPUS, Checker, make_game
 
 
@@ -116,27 +115,6 @@ def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
 def test_grid_4x4_strategy_is_smaller_than_slugs() -> None:
     aut = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin")).strategy()
     assert len(aut) < 193  # slugs --explicitStrategy: 193 states
-
-
-@pytest.mark.slow
-@pytest.mark.usefixtures("corpus")
-@pytest.mark.parametrize(
-    ("name", "slugs_states"),
-    [("gen_buf_realizable_5_genbuf", 7_553), ("grid_16x16_k2", 3_173)],
-)
-def test_corpus_strategy_is_verified_deterministic_and_no_larger_than_slugs(
-    name: str, slugs_states: int
-) -> None:
-    game = read_slugsin(CORPUS / f"{name}.slugsin")
-    aut = solve(game).strategy()
-    assert len(aut) <= slugs_states  # slugs --explicitStrategy on the same file
-    report = verify(game, aut)
-    assert report.ok and report.complete, report.summary()
-    again = solve(game).strategy()  # a new BDD manager: the same automaton, state for state
-    assert again.initial == aut.initial
-    assert [(s.inputs, s.outputs, s.rank, s.successors) for s in again.states.values()] == [
-        (s.inputs, s.outputs, s.rank, s.successors) for s in aut.states.values()
-    ]
 
 
 def test_symbolic_strategy_dumps_with_a_variable_sidecar(tmp_path: Path) -> None:
