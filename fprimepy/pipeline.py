@@ -18,10 +18,11 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal, TypeAlias
 
 from fprimepy.errors import InputError
-from fprimepy.formats import read_automaton
-from fprimepy.logic import Automaton, PlaceNames, region_label
+from fprimepy.formats import read_strategy
+from fprimepy.logic import Automaton, PlaceNames, Strategy, SymbolicAutomaton, region_label
 from fprimepy.logic.formula import Formula, variables
 from fprimepy.logic.game import GR1Game, RegionEncoding
 from fprimepy.logic.types import Semantics
@@ -30,14 +31,17 @@ from fprimepy.spec import CompiledSpec, Project, Regions, compile_path, load_pro
 from fprimepy.spec.readable import readable
 from fprimepy.synth import solve
 from fprimepy.synth.diagnosis import Diagnosis, diagnose
-from fprimepy.verify import VerificationReport, verify
+from fprimepy.verify import VerificationReport, verify, verify_symbolic
 
 __all__ = (
+    "EXPLICIT_STATES",
+    "EXPLICIT_TRANSITIONS",
     "CompiledSpec",
     "Diagnosis",
     "MissionMap",
     "MissionStrategy",
     "Project",
+    "StrategyKind",
     "UnrealizableSpec",
     "compile_mission",
     "goal_sentences",
@@ -46,6 +50,16 @@ __all__ = (
     "mission_map",
     "synthesize_mission",
 )
+
+
+StrategyKind: TypeAlias = Literal["auto", "explicit", "symbolic"]
+"""Which strategy a mission runs: an explicit automaton, a symbolic one (BDDs, stepped at run
+time), or ``auto``: explicit unless it would pass :data:`EXPLICIT_STATES` states or
+:data:`EXPLICIT_TRANSITIONS` transitions (counted on the symbolic one, which costs a second where
+the enumeration would cost minutes)."""
+
+EXPLICIT_STATES = 100_000
+EXPLICIT_TRANSITIONS = 500_000
 
 
 class UnrealizableSpec(InputError):
@@ -66,7 +80,7 @@ class MissionStrategy:
     """
 
     compiled: CompiledSpec
-    strategy: Automaton
+    strategy: Strategy
     reused: bool = False
     report: VerificationReport | None = None
 
@@ -176,12 +190,14 @@ def synthesize_mission(
     semantics: Semantics | None = None,
     verify_strategy: bool = True,
     reuse: Path | None = None,
+    kind: StrategyKind = "auto",
 ) -> MissionStrategy:
     """Solve the mission's game, diagnose it when it has no strategy, verify the strategy.
 
     ``spec`` is the file the messages name (default: the project's own); ``semantics`` defaults
-    to the project's option. With ``reuse`` (a strategy file, ``.json`` or ``.aut``) newer than the
-    specification and its map, that file is read instead of solving.
+    to the project's option. With ``reuse`` (a strategy file, ``.json``, ``.aut`` or
+    ``.bdd.json``) newer than the specification and its map, of the ``kind`` asked for, that file
+    is read instead of solving. ``kind``: see :data:`StrategyKind`.
 
     Raises:
         UnrealizableSpec: the game has no strategy (with the diagnosis naming the sentences).
@@ -191,18 +207,33 @@ def synthesize_mission(
     semantics = semantics or compiled.project.options.semantics
     game: GR1Game = compiled.game
     if reuse is not None and reuse.exists() and reuse.stat().st_mtime > _newest(compiled, where):
-        aut = read_automaton(reuse, env_vars=game.env_vars, sys_vars=game.sys_vars)
-        return MissionStrategy(compiled, _with_encoding(aut, game.region_encoding), reused=True)
+        old = read_strategy(reuse, env_vars=game.env_vars, sys_vars=game.sys_vars)
+        if kind == "auto" or (kind == "symbolic") == isinstance(old, SymbolicAutomaton):
+            if isinstance(old, Automaton):
+                old = _with_encoding(old, game.region_encoding)
+            return MissionStrategy(compiled, old, reused=True)
     solution = solve(game, semantics=semantics)
     if not solution.realizable:
         raise UnrealizableSpec(
             f"{where}: the specification has no strategy; nothing was generated",
             diagnose(game, semantics=semantics),
         )
-    aut = solution.strategy()
+    strategy: Strategy
+    if kind == "explicit":
+        strategy = solution.strategy()
+    else:
+        controller = solution.controller()
+        small = (
+            len(controller) <= EXPLICIT_STATES
+            and controller.transition_count <= EXPLICIT_TRANSITIONS
+        )
+        strategy = solution.strategy() if kind == "auto" and small else controller
     report = None
     if verify_strategy:
-        report = verify(game, aut, semantics=semantics)
+        if isinstance(strategy, SymbolicAutomaton):
+            report = verify_symbolic(game, strategy, semantics=semantics)
+        else:
+            report = verify(game, strategy, semantics=semantics)
         if not report.ok:
             raise InputError(f"{where}: the synthesized strategy failed verification: {report}")
-    return MissionStrategy(compiled, aut, report=report)
+    return MissionStrategy(compiled, strategy, report=report)

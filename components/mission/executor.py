@@ -68,7 +68,7 @@ from fprimepy.components.mission.ports import (
 )
 from fprimepy.errors import InputError, Location
 from fprimepy.files import FileRefusedError, read_limited
-from fprimepy.logic import Automaton, AutState, Formula
+from fprimepy.logic import AutState, Formula, Strategy, SymbolicAutomaton
 from fprimepy.logic.formula import evaluate
 
 __all__ = ("MAX_STRATEGY_BYTES", "Assumption", "Executor", "Policy", "SignalRule")
@@ -84,7 +84,7 @@ class Checked:
     """A strategy file read and checked by LOAD_STRATEGY: the automaton unless refused, the gap
     that refused it, and its state equal to the current one."""
 
-    aut: Automaton | None
+    aut: Strategy | None
     gap: strat.Gap | None
     same: int | None
 
@@ -134,7 +134,7 @@ class Executor(ActiveComponent):
         name: str,
         *,
         mission: str = "",
-        automaton: Automaton | None = None,
+        automaton: Strategy | None = None,
         strategy: str | None = None,
         spec: str = "",
         sensors: Sequence[str] = (),
@@ -156,7 +156,7 @@ class Executor(ActiveComponent):
         self.mission = mission or name
         self.strategy_path = strategy
         self.spec = spec
-        self.aut: Automaton | None = automaton
+        self.aut: Strategy | None = automaton
         self.sensor_names = tuple(sensors)
         self.action_names = tuple(actions)
         self.custom_names = tuple(customs)
@@ -188,19 +188,28 @@ class Executor(ActiveComponent):
         if self.aut is None and self.strategy_path:
             self.aut = self._load(self.strategy_path)
 
-    def _load(self, path: str) -> Automaton:
-        """Read and parse a strategy file (blocking: at setup, or in a worker thread).
+    def _load(self, path: str) -> Strategy:
+        """Read and parse a strategy file (blocking: at setup, or in a worker thread): an
+        explicit automaton (``.json``, ``.aut``) or a symbolic strategy (``.bdd.json``).
 
         Raises:
             InputError: if it is not a regular file of at most :data:`MAX_STRATEGY_BYTES` (a
                 :class:`~fprimepy.files.FileRefusedError`) or not a strategy.
         """
-        from fprimepy.formats import from_json, parse_aut_text, spec_sensors
+        from fprimepy.formats import (
+            from_bdd_json,
+            from_json,
+            is_bdd_json,
+            parse_aut_text,
+            spec_sensors,
+        )
 
         data = read_limited(path, MAX_STRATEGY_BYTES)
         with _collector_paused(len(data)):
             text = _text(data, path)
             del data
+            if is_bdd_json(text):
+                return from_bdd_json(text, file=path)
             if Path(path).suffix.lower() == ".json" or _JSON.match(text):
                 return from_json(text, file=path)
             env = self.sensor_names or None
@@ -218,7 +227,9 @@ class Executor(ActiveComponent):
         if gap is not None:
             return Checked(None, gap, None)
         same = None
-        if now is not None:
+        if now is not None and isinstance(aut, SymbolicAutomaton):
+            same = aut.find(now.inputs, now.outputs)
+        elif now is not None:
             inputs, outputs = dict(now.inputs), dict(now.outputs)
             same = min(
                 (

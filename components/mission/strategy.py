@@ -7,6 +7,9 @@
   and to stop between two states.
 * :func:`find_gap`: a state where the strategy cannot go on (no successor matches some sensed values
   the environment assumptions allow), checked before a strategy is run.
+
+Each takes an explicit automaton or a symbolic one (:class:`~fprimepy.logic.SymbolicAutomaton`),
+whose one successor for the sensed values is computed on its BDDs rather than looked up.
 """
 
 from __future__ import annotations
@@ -16,7 +19,7 @@ import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from fprimepy.logic import Automaton, AutState, Formula
+from fprimepy.logic import AutState, Formula, Strategy, SymbolicAutomaton
 from fprimepy.logic.formula import evaluate
 
 __all__ = (
@@ -40,15 +43,20 @@ def _matches(state: AutState, sensors: Mapping[str, bool]) -> bool:
     )
 
 
-def matching_successors(aut: Automaton, current: int, sensors: Mapping[str, bool]) -> list[int]:
+def matching_successors(aut: Strategy, current: int, sensors: Mapping[str, bool]) -> list[int]:
     """The successors of ``current`` whose inputs equal the sensed values."""
+    if isinstance(aut, SymbolicAutomaton):
+        found = aut.step(current, sensors)
+        return [] if found is None else [found]
     return [s for s in aut.states[current].successors if _matches(aut.states[s], sensors)]
 
 
 def next_state(
-    aut: Automaton, current: int, sensors: Mapping[str, bool], rng: random.Random | None = None
+    aut: Strategy, current: int, sensors: Mapping[str, bool], rng: random.Random | None = None
 ) -> int | None:
     """The successor to take (Algorithm 3-1), or ``None`` when no successor matches the sensed values."""
+    if isinstance(aut, SymbolicAutomaton):
+        return aut.step(current, sensors)
     candidates = matching_successors(aut, current, sensors)
     if not candidates:
         return None
@@ -59,9 +67,11 @@ def next_state(
 
 
 def initial_state(
-    aut: Automaton, sensors: Mapping[str, bool], region: str | None = None
+    aut: Strategy, sensors: Mapping[str, bool], region: str | None = None
 ) -> int | None:
     """The lowest-numbered initial state matching the sensed values (and the robot's region, if known)."""
+    if isinstance(aut, SymbolicAutomaton):
+        return aut.initial_state(sensors, region)
     pool = aut.initial or tuple(aut.states)
     for sid in sorted(pool):
         if _matches(aut.states[sid], sensors) and (
@@ -71,8 +81,10 @@ def initial_state(
     return None
 
 
-def closest_state(aut: Automaton, current: AutState, sensors: Mapping[str, bool]) -> int | None:
+def closest_state(aut: Strategy, current: AutState, sensors: Mapping[str, bool]) -> int | None:
     """A state matching the sensed values whose outputs differ least from ``current``'s (then lowest id)."""
+    if isinstance(aut, SymbolicAutomaton):
+        return aut.closest(current, sensors)
     best: tuple[int, int] | None = None
     for sid, state in aut.states.items():
         if not _matches(state, sensors):
@@ -92,9 +104,7 @@ class Transition:
     region: str | None
 
 
-def transition_actions(
-    aut: Automaton, current: int, nxt: int, actions: Sequence[str]
-) -> Transition:
+def transition_actions(aut: Strategy, current: int, nxt: int, actions: Sequence[str]) -> Transition:
     """Algorithm 3-2: an action true in ``nxt`` and not in ``current`` starts; the reverse stops."""
     cur, new = aut.states[current], aut.states[nxt]
     start = tuple(a for a in actions if new.outputs.get(a, False) and not cur.outputs.get(a, False))
@@ -128,7 +138,7 @@ def _admissible(
 
 
 def find_gap(
-    aut: Automaton,
+    aut: Strategy,
     sensors: Sequence[str],
     assumptions: Sequence[Formula] = (),
     *,
@@ -141,7 +151,16 @@ def find_gap(
     :func:`next_state`. Every valuation of the ``sensors`` is tried when there are at most
     ``max_sensors`` of them; with more, those no state mentions are left out (they match
     anything), and when even the others are too many only the first two checks are made.
+    A symbolic strategy is checked on its BDDs, against the assumptions it carries, for every
+    valuation of its inputs.
     """
+    if isinstance(aut, SymbolicAutomaton):
+        found = aut.gap()
+        if found is None:
+            return None
+        sid, sensed = found
+        text = " ".join(f"{n}[{int(v)}]" for n, v in sensed.items())
+        return Gap(sid, sensed, f"state #{sid} has no successor for {text}")
     names = tuple(sensors)
     if len(names) > max_sensors:
         mentioned = {n for state in aut.states.values() for n in state.inputs}

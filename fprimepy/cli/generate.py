@@ -1,5 +1,5 @@
-"""``fprimepy generate SPEC --deployment DIR [--mode overwrite|append|clean] [--nodes [--real-world]
-[--scenario FILE]]``.
+"""``fprimepy generate SPEC --deployment DIR [--mode overwrite|append|clean]
+[--strategy auto|explicit|symbolic] [--nodes [--real-world] [--scenario FILE]]``.
 
 With ``--nodes`` the robots of ``DIR/distributed.yaml`` are the built-in simulator's, as in
 ``fprimepy demo``, and the scenario the nodes play is copied to ``DIR/scenario.yaml``; with
@@ -52,6 +52,15 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     )
     p.add_argument(
         "--no-verify", action="store_true", help="do not verify the synthesized strategy"
+    )
+    p.add_argument(
+        "--strategy",
+        choices=("auto", "explicit", "symbolic"),
+        default="auto",
+        help="explicit: an automaton listing every state (what the C++ project compiles); "
+        "symbolic: BDDs the executor steps without enumerating them, for strategies too large "
+        "to list; auto (default): explicit unless it would pass 100,000 states or 500,000 "
+        "transitions",
     )
     p.add_argument(
         "--nodes",
@@ -113,6 +122,7 @@ def _generate(args: argparse.Namespace) -> int:
                 autostart=args.autostart,
                 verify=not args.no_verify,
                 log=console.print,
+                strategy=args.strategy,
             )
         else:
             results = [
@@ -125,6 +135,7 @@ def _generate(args: argparse.Namespace) -> int:
                     verify=not args.no_verify,
                     log=console.print,
                     before_write=_scenario_check(scenario, args.mode, folder),
+                    strategy=args.strategy,
                 )
             ]
     except UnrealizableSpec as exc:

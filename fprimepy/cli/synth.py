@@ -1,6 +1,7 @@
 """``fprimepy synth``: decide a specification and write its strategy automaton.
 
     fprimepy synth SPEC [-o strategy.aut] [--format aut|json|dot] [--semantics standard|robotics]
+                        [--symbolic strategy.bdd.json] [--max-states N]
                         [--realizability-only] [--backend cudd|autoref] [--no-verify]
     fprimepy synth --slugsin FILE ...      (a slugs input file instead of a specification)
     fprimepy synth --json FILE ...         (a JSON game, the corpus's format)
@@ -19,7 +20,10 @@ from typing import TYPE_CHECKING, Literal
 from fprimepy.errors import InputError, Location, RuntimeFault
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from fprimepy.logic import GR1Game
+    from fprimepy.synth import Solution
 
 __all__ = ("register",)
 
@@ -104,7 +108,12 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument("--backend", choices=("cudd", "autoref"), help="BDD library (default: fastest)")
     p.add_argument("--no-reorder", action="store_true", help="switch off CUDD dynamic reordering")
     p.add_argument("--no-verify", action="store_true", help="skip the independent verifier")
-    p.add_argument("--symbolic", metavar="FILE", help="also dump the symbolic strategy (dd JSON)")
+    p.add_argument(
+        "--symbolic",
+        metavar="FILE",
+        help="write the symbolic strategy (BDDs the executor runs without enumerating them; "
+        "verified unless --no-verify) instead of an explicit one (both with -o)",
+    )
     p.add_argument(
         "--max-states",
         type=int,
@@ -189,11 +198,13 @@ def run(args: argparse.Namespace) -> int:
 
         console.print(diagnose(game, semantics=args.semantics, backend=args.backend))
         return EXIT_UNREALIZABLE
-    if args.symbolic:
-        solution.dump_strategy(args.symbolic)
-        console.print(f"symbolic strategy written to {args.symbolic}")
     if args.realizability_only:
         return EXIT_OK
+    if args.symbolic:
+        if _symbolic(console, game, solution, args) != EXIT_OK:
+            return EXIT_FAILURE
+        if not args.output:
+            return EXIT_OK
     if args.max_states < 1:
         raise InputError(f"--max-states must be positive, not {args.max_states}")
     try:
@@ -218,4 +229,27 @@ def run(args: argparse.Namespace) -> int:
 
         write_automaton(automaton, args.output, format=_format_of(args))
         console.print(f"strategy written to {args.output}")
+    return EXIT_OK
+
+
+def _symbolic(console: Console, game: GR1Game, solution: Solution, args: argparse.Namespace) -> int:
+    """Write (and verify) the symbolic strategy; exit 1 when it fails verification."""
+    from fprimepy.cli import EXIT_FAILURE, EXIT_OK
+    from fprimepy.files import write_atomic
+    from fprimepy.formats import to_bdd_json
+
+    controller = solution.controller()
+    console.print(
+        f"symbolic strategy: {len(controller)} states, {controller.transition_count} transitions "
+        f"({solution.stats.strategy_s:.3f} s)"
+    )
+    if not args.no_verify:
+        from fprimepy.verify import verify_symbolic
+
+        report = verify_symbolic(game, controller, semantics=args.semantics)
+        console.print(report)
+        if not report.ok:
+            return EXIT_FAILURE
+    write_atomic(Path(args.symbolic), to_bdd_json(controller))
+    console.print(f"symbolic strategy written to {args.symbolic}")
     return EXIT_OK

@@ -21,7 +21,7 @@ EXIT_WRONG = 1
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser(
         "verify",
-        help="check a strategy automaton (.aut or .json) against a specification",
+        help="check a strategy (.aut, .json or a symbolic .bdd.json) against a specification",
         description=(
             "Model-check a strategy automaton against a GR(1) specification: initial states, "
             "a successor for every allowed environment move, the system's safety, and its goals. "
@@ -73,8 +73,9 @@ def _handle(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from fprimepy.cli._semantics import semantics_for
-    from fprimepy.formats import read_automaton
-    from fprimepy.verify import DEFAULT_LIMIT, verify
+    from fprimepy.formats import read_strategy
+    from fprimepy.logic import SymbolicAutomaton
+    from fprimepy.verify import DEFAULT_LIMIT, verify, verify_symbolic
 
     files = [Path(f) for f in args.files]
     if args.slugsin is not None:
@@ -86,13 +87,17 @@ def _handle(args: argparse.Namespace) -> int:
             raise InputError("give SPEC and STRATEGY (or --slugsin FILE STRATEGY)")
         game = _load_game(files[0])
     strategy = files[-1]
-    aut = read_automaton(strategy, env_vars=game.env_vars, region_encoding=game.region_encoding)
+    aut = read_strategy(strategy, env_vars=game.env_vars, region_encoding=game.region_encoding)
+    args.semantics = semantics_for(args.semantics, None if args.slugsin else files[0])
+    if isinstance(aut, SymbolicAutomaton):
+        report = verify_symbolic(game, aut, semantics=args.semantics)
+        Console(highlight=False, soft_wrap=True).print(report)
+        return EXIT_OK if report.ok else EXIT_WRONG
     if aut.meta.get("kind") == "counterstrategy":
         raise InputError(
             "this is an environment counterstrategy (ranks '(i,j)'), not a strategy",
             Location(str(strategy)),
         )
-    args.semantics = semantics_for(args.semantics, None if args.slugsin else files[0])
     limit = DEFAULT_LIMIT if args.limit is None else args.limit
     if limit < 1:
         raise InputError(f"--limit must be positive, not {limit}")

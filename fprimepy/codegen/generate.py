@@ -31,12 +31,18 @@ from fprimepy.codegen.templates import (
 )
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
-from fprimepy.formats import to_aut_text, to_json
+from fprimepy.formats import to_aut_text, to_bdd_json, to_json
 from fprimepy.formats.manifest import MANIFEST, Manifest, MissionEntry
-from fprimepy.logic import Automaton, region_label
+from fprimepy.logic import Strategy, SymbolicAutomaton, region_label
 from fprimepy.logic.serial import formula_to_data
 from fprimepy.maps.export import decomposition_to_dict
-from fprimepy.pipeline import CompiledSpec, UnrealizableSpec, compile_mission, synthesize_mission
+from fprimepy.pipeline import (
+    CompiledSpec,
+    StrategyKind,
+    UnrealizableSpec,
+    compile_mission,
+    synthesize_mission,
+)
 
 __all__ = (
     "GenerationResult",
@@ -94,8 +100,13 @@ def check_folder(folder: Path) -> Manifest | None:
     return manifest
 
 
+#: where a mission's strategy is written: explicit, or symbolic (run on BDDs)
+EXPLICIT_FILE = "config/strategy.json"
+SYMBOLIC_FILE = "config/strategy.bdd.json"
+
+
 def _mission_files(
-    compiled: CompiledSpec, aut: Automaton, m: MissionModel, spec_path: Path
+    compiled: CompiledSpec, aut: Strategy, m: MissionModel, spec_path: Path
 ) -> dict[str, str]:
     project = compiled.project
     game = compiled.game
@@ -116,7 +127,7 @@ def _mission_files(
     config = {
         "title": m.title,
         "spec": f"{m.name}/{spec_copy}",
-        "strategy": "config/strategy.json",
+        "strategy": SYMBOLIC_FILE if isinstance(aut, SymbolicAutomaton) else EXPLICIT_FILE,
         "sensors": list(project.sensors),
         "actions": list(project.action_names),
         "kinds": {a.name: a.kind for a in project.actions},
@@ -131,9 +142,12 @@ def _mission_files(
         f"{m.name}/mission.py": mission_module(m),
         f"{m.name}/actions/__init__.py": f'"""{m.title}\'s actions: user code, one module per action."""\n',
         f"{m.name}/config/mission.json": json.dumps(config, indent=2) + "\n",
-        f"{m.name}/config/strategy.aut": to_aut_text(aut),
-        f"{m.name}/config/strategy.json": to_json(aut) + "\n",
     }
+    if isinstance(aut, SymbolicAutomaton):
+        files[f"{m.name}/{SYMBOLIC_FILE}"] = to_bdd_json(aut)
+    else:
+        files[f"{m.name}/config/strategy.aut"] = to_aut_text(aut)
+        files[f"{m.name}/{EXPLICIT_FILE}"] = to_json(aut) + "\n"
     for source in (spec_path, project.spec_path, project.map_path):
         if source is not None and Path(source).exists():
             files[f"{m.name}/config/{Path(source).name}"] = Path(source).read_text(encoding="utf-8")
@@ -142,6 +156,12 @@ def _mission_files(
             json.dumps(decomposition_to_dict(compiled.decomposition), indent=1) + "\n"
         )
     return files
+
+
+def _strategy_file(mission: Path) -> Path | None:
+    """The strategy a mission folder holds, if any (the newer of the two kinds)."""
+    found = [p for p in (mission / EXPLICIT_FILE, mission / SYMBOLIC_FILE) if p.is_file()]
+    return max(found, key=lambda p: p.stat().st_mtime, default=None)
 
 
 def generate(
@@ -154,8 +174,13 @@ def generate(
     verify: bool = True,
     log: Callable[[str], None] = lambda _: None,
     before_write: Callable[[MissionEntry, tuple[tuple[str, str], ...]], None] | None = None,
+    strategy: StrategyKind = "auto",
 ) -> GenerationResult:
     """Generate (``overwrite`` / ``append``) the deployment of ``spec`` in ``folder``.
+
+    ``strategy``: the mission runs an explicit automaton, a symbolic one (BDDs the executor
+    steps without enumerating them), or (``auto``) the explicit one unless it is too large (see
+    :data:`~fprimepy.pipeline.StrategyKind`).
 
     ``before_write(entry, actions)`` sees the mission (its title, sensors, ``(action, kind)`` pairs)
     before anything is written, and may
@@ -194,11 +219,14 @@ def generate(
         compiled,
         spec=spec,
         verify_strategy=verify,
-        reuse=folder / name / "config" / "strategy.json",
+        reuse=_strategy_file(folder / name),
+        kind=strategy,
     )
     aut, reused = mission.strategy, mission.reused
+    symbolic = isinstance(aut, SymbolicAutomaton)
     log(
         f"strategy: {len(aut)} states"
+        + (", symbolic (run on BDDs)" if symbolic else "")
         + (" (reused: newer than the specification)" if reused else "")
     )
     files = _mission_files(compiled, aut, m, spec)
@@ -220,6 +248,9 @@ def generate(
     # --- nothing has been written so far; now write everything
     for old in old_missions:
         result.removed += _remove(folder, old.generated)
+    previous = manifest.mission(name)
+    if previous is not None:  # e.g. the explicit strategy's files, now that it is symbolic
+        result.removed += _remove(folder, [f for f in previous.generated if f not in files])
     for rel, text in files.items():
         _write(folder / rel, text)
         result.written.append(rel)

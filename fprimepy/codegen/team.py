@@ -29,7 +29,7 @@ from typing import Any
 from fprimepy.codegen.generate import GenerationResult, generate, write_shared
 from fprimepy.errors import InputError, Location
 from fprimepy.formats.manifest import Manifest
-from fprimepy.pipeline import load_project
+from fprimepy.pipeline import StrategyKind, load_project
 from fprimepy.topology.yamlsource import load_yaml, location_of
 
 __all__ = ("TeamMission", "generate_team", "is_team_file", "load_team")
@@ -94,8 +94,10 @@ def generate_team(
     autostart: float | None = None,
     verify: bool = True,
     log: Callable[[str], None] = lambda _: None,
+    strategy: StrategyKind = "auto",
 ) -> list[GenerationResult]:
-    """Generate every mission of a team file into ``folder`` and connect them as its links say.
+    """Generate every mission of a team file into ``folder`` and connect them as its links say
+    (``strategy``: each mission's kind, as :func:`~fprimepy.codegen.generate`'s).
 
     Raises:
         InputError: a bad team file or link (file:line), or any error of :func:`generate`.
@@ -114,6 +116,7 @@ def generate_team(
             autostart=autostart,
             verify=verify,
             log=log,
+            strategy=strategy,
         )
         results.append(result)
     manifest = Manifest.read(folder)

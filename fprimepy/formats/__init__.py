@@ -1,7 +1,8 @@
 """The file formats, one module each holding its reader and its writer.
 
 Strategy automata: LTLMoP's ``.aut`` (:mod:`.aut`), fprimepy's JSON (:mod:`.strategy_json`) and
-Graphviz DOT pictures (:mod:`.dot`, written only); :mod:`.strategy_files` picks one by extension.
+Graphviz DOT pictures (:mod:`.dot`, written only); symbolic strategies, BDDs as JSON
+(:mod:`.strategy_bdd`); :mod:`.strategy_files` picks one by extension or content.
 The layer depends on :mod:`fprimepy.logic` only, so that the solver, the simulator and the
 on-board executor read the same files through one module.
 
@@ -20,9 +21,11 @@ from fprimepy.formats.aut import (
     to_aut_text,
 )
 from fprimepy.formats.dot import to_dot
+from fprimepy.formats.strategy_bdd import from_bdd_json, is_bdd_json, to_bdd_json
 from fprimepy.formats.strategy_files import (
     AutomatonFormat,
     read_automaton,
+    read_strategy,
     spec_sensors,
     write_automaton,
 )
@@ -32,11 +35,15 @@ __all__ = (
     "INITIAL_BY_VALUATION",
     "AutomatonFormat",
     "CounterAutState",
+    "from_bdd_json",
     "from_json",
+    "is_bdd_json",
     "parse_aut_text",
     "read_automaton",
+    "read_strategy",
     "spec_sensors",
     "to_aut_text",
+    "to_bdd_json",
     "to_dot",
     "to_json",
     "write_automaton",

@@ -12,13 +12,15 @@ from fprimepy.errors import InputError
 from fprimepy.files import write_atomic
 from fprimepy.formats.aut import parse_aut_text, to_aut_text
 from fprimepy.formats.dot import to_dot
+from fprimepy.formats.strategy_bdd import from_bdd_json, is_bdd_json
 from fprimepy.formats.strategy_json import from_json, to_json
 from fprimepy.logic.automaton import Automaton
 from fprimepy.logic.game import RegionEncoding
+from fprimepy.logic.symbolic_automaton import Strategy
 from fprimepy.logic.types import VarName
 from fprimepy.reading import read_text
 
-__all__ = ("AutomatonFormat", "read_automaton", "spec_sensors", "write_automaton")
+__all__ = ("AutomatonFormat", "read_automaton", "read_strategy", "spec_sensors", "write_automaton")
 
 AutomatonFormat = Literal["aut", "json", "dot"]
 _SUFFIXES: dict[str, AutomatonFormat] = {
@@ -92,7 +94,17 @@ def read_automaton(
         InputError: if the file cannot be read or is not an automaton.
     """
     p = Path(path)
-    text = read_text(p, what="automaton")
+    return _automaton(p, read_text(p, what="automaton"), env_vars, sys_vars, region_encoding)
+
+
+def _automaton(
+    p: Path,
+    text: str,
+    env_vars: Sequence[VarName] | None,
+    sys_vars: Sequence[VarName] | None,
+    region_encoding: RegionEncoding | None,
+) -> Automaton:
+    """The automaton in ``text``, the contents of ``p`` (see :func:`read_automaton`)."""
     if p.suffix.lower() == ".json" or text.lstrip().startswith("{"):
         aut = from_json(text, file=str(p))
         if region_encoding is not None and aut.region_encoding is None:
@@ -107,3 +119,23 @@ def read_automaton(
     return parse_aut_text(
         text, env_vars=env_vars, sys_vars=sys_vars, region_encoding=region_encoding, file=str(p)
     )
+
+
+def read_strategy(
+    path: str | os.PathLike[str],
+    *,
+    env_vars: Sequence[VarName] | None = None,
+    sys_vars: Sequence[VarName] | None = None,
+    region_encoding: RegionEncoding | None = None,
+) -> Strategy:
+    """Read a strategy: a symbolic one (``.bdd.json``, see :mod:`.strategy_bdd`) or an explicit
+    automaton (:func:`read_automaton`, whose arguments the others are).
+
+    Raises:
+        InputError: if the file cannot be read or is not a strategy.
+    """
+    p = Path(path)
+    text = read_text(p, what="strategy")
+    if is_bdd_json(text):
+        return from_bdd_json(text, file=str(p))
+    return _automaton(p, text, env_vars, sys_vars, region_encoding)

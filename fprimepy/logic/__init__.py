@@ -1,7 +1,8 @@
 """The logic shared by the specification front end and the synthesizer.
 
 Formulas (:mod:`fprimepy.logic.formula`), the GR(1) game (:mod:`fprimepy.logic.game`), explicit
-strategy automata (:mod:`fprimepy.logic.automaton`) and the region names of a map's pieces
+strategy automata (:mod:`fprimepy.logic.automaton`), symbolic ones run on BDDs
+(:mod:`fprimepy.logic.symbolic_automaton`) and the region names of a map's pieces
 (:mod:`fprimepy.logic.places`). This package depends on nothing else in fprimepy.
 """
 
@@ -23,6 +24,7 @@ from fprimepy.logic.formula import (
 )
 from fprimepy.logic.game import Conjunct, GR1Game, Origin, RegionEncoding
 from fprimepy.logic.places import PlaceNames, region_label
+from fprimepy.logic.symbolic_automaton import Strategy, SymbolicAutomaton
 from fprimepy.logic.types import Valuation, VarName
 
 __all__ = (
@@ -44,6 +46,8 @@ __all__ = (
     "Origin",
     "PlaceNames",
     "RegionEncoding",
+    "Strategy",
+    "SymbolicAutomaton",
     "Valuation",
     "Var",
     "VarName",

@@ -33,7 +33,7 @@ from typing import Any, Protocol
 import yaml
 
 from fprimepy.components.mission.strategy import matching_successors
-from fprimepy.logic import Automaton
+from fprimepy.logic import Strategy
 from fprimepy.maps import Decomposition
 from fprimepy.sim.scenario import RobotSetup, Scenario, Step
 
@@ -63,7 +63,7 @@ class RobotStrategy(Protocol):
     def sensors(self) -> tuple[str, ...]: ...
 
     @property
-    def automaton(self) -> Automaton: ...
+    def automaton(self) -> Strategy: ...
 
     @property
     def decomposition(self) -> Decomposition: ...
@@ -129,7 +129,7 @@ class GeneratedEnvironment:
         self.current[title] = state
 
     @staticmethod
-    def continues(aut: Automaton, state: int, sensed: Mapping[str, bool]) -> bool:
+    def continues(aut: Strategy, state: int, sensed: Mapping[str, bool]) -> bool:
         """Whether, with these sensor values, the robot in ``state`` has a next state, and each
         next state it may pick has one too (so it does not arrive where the values that made it
         go there are against the assumptions: "if you were in porch then do not ...")."""

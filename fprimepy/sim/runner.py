@@ -28,12 +28,13 @@ from typing import Any
 
 import yaml
 
+from fprimepy.components.mission.strategy import initial_state
 from fprimepy.core.fw import EventRecord
 from fprimepy.errors import InputError, Location
 from fprimepy.files import write_atomic
-from fprimepy.formats import read_automaton
+from fprimepy.formats import read_strategy
 from fprimepy.formats.manifest import Manifest
-from fprimepy.logic import Automaton, PlaceNames
+from fprimepy.logic import PlaceNames, Strategy, SymbolicAutomaton
 from fprimepy.maps import Decomposition
 from fprimepy.pipeline import mission_map
 from fprimepy.reading import YamlLoader, read_json, read_text
@@ -100,7 +101,7 @@ class Robot(RobotInfo):
     """One robot of a generated deployment, with its map and strategy (for the simulator)."""
 
     decomposition: Decomposition
-    automaton: Automaton
+    automaton: Strategy
     initial_piece: str
     #: the sentence of each system goal, by the strategy's rank (for the strategy picture)
     goals: tuple[str, ...] = ()
@@ -163,8 +164,11 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
             raise InputError(
                 f"mission {entry.title} has no map; the simulator needs one", Location(entry.spec)
             )
-        aut = read_automaton(config_dir / "strategy.json", env_vars=config["sensors"])
-        first = _initial_state(aut, dict.fromkeys(config["sensors"], False))
+        aut = read_strategy(
+            config_dir.parent / config.get("strategy", "config/strategy.json"),
+            env_vars=config["sensors"],
+        )
+        first = initial_state(aut, dict.fromkeys(config["sensors"], False))
         piece = aut.region(first) if first is not None else None
         if piece is None:
             raise InputError(
@@ -184,18 +188,6 @@ def robots_of(folder: Path, titles: Collection[str] | None = None) -> list[Robot
             )
         )
     return robots
-
-
-def _initial_state(aut: Automaton, sensed: dict[str, bool]) -> int | None:
-    """The state the executor starts in: the lowest-numbered initial state matching the sensors
-    (as ``fprimepy.components.mission.strategy.initial_state``)."""
-    for sid in sorted(aut.initial or tuple(aut.states)):
-        inputs = aut.states[sid].inputs
-        if all(
-            inputs.get(name, False) == value for name, value in sensed.items() if name in inputs
-        ):
-            return sid
-    return None
 
 
 @dataclass
@@ -576,6 +568,8 @@ def simulate(
         from fprimepy.sim.strategy_picture import write_strategy_pictures
 
         for robot in sim.robots:
+            if isinstance(robot.automaton, SymbolicAutomaton):
+                continue  # not enumerated: no picture of its states
             points = {p.name: p.point for p in robot.decomposition.pieces}
             dot, png = write_strategy_pictures(
                 robot.automaton,

@@ -10,6 +10,7 @@ from fprimepy.formats.infix import parse_infix
 from fprimepy.formats.json_game import parse_game_json, read_game_json
 from fprimepy.formats.slugsin import parse_slugsin, read_slugsin
 from fprimepy.synth.backend import BACKENDS, Backend, open_backend
+from fprimepy.synth.controller import build_controller
 from fprimepy.synth.explicit import enumerate_automaton
 from fprimepy.synth.fixpoint import (
     GoalLayers,
@@ -40,6 +41,7 @@ __all__ = (
     "Unrealizable",
     "WinningRegion",
     "attractor",
+    "build_controller",
     "build_strategy",
     "build_symbolic",
     "cpre",

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Callable
 from typing import Literal, TypeAlias
 
 from fprimepy.logic import Automaton, AutState
@@ -34,7 +35,7 @@ from fprimepy.synth.fixpoint import Semantics
 from fprimepy.synth.strategy import SymbolicStrategy
 from fprimepy.synth.symbolic import SymbolicGame
 
-__all__ = ("Preference", "enumerate_automaton")
+__all__ = ("Preference", "choose", "enumerate_automaton", "first_per")
 
 Preference: TypeAlias = Literal["progress", "reuse"]
 
@@ -74,16 +75,57 @@ def _initial_states(
     return result
 
 
-def _first_per_input(g: SymbolicGame, sel: Node) -> Node:
-    """Of the moves ``sel(x', y')``, per environment move the first in binary counting over the
-    system's primed variables (false first)."""
-    bdd = g.bdd
-    for name in g.sys_primed:
+def first_per(bdd: Bdd, sel: Node, names: tuple[str, ...]) -> Node:
+    """Of ``sel``, per valuation of the other variables the first valuation of ``names`` in
+    binary counting (false first): ``sel := (sel & !v) | (sel & v & !\\E names. sel & !v)``."""
+    for name in names:
         v = bdd.var(name)
         low = sel & ~v
-        has_low = bdd.exist(g.sys_primed, low)
+        has_low = bdd.exist(names, low)
         sel = low | (sel & v & ~has_low)
     return sel
+
+
+def choose(
+    g: SymbolicGame,
+    moves: Node,
+    rank: int,
+    goal: Callable[[int], Node],
+    prefer: Preference = "progress",
+    known: tuple[Node, Node] | None = None,
+) -> Node:
+    """Of ``moves`` (counter ``rank``), ONE system move per environment move, from the first
+    non-empty tier (see the module): ``known`` are the valuations (over ``x', y'``) of the states
+    already enumerated at counters ``rank + 1`` and ``rank``, ``None`` for no such tiers.
+    ``goal(r)`` is guarantee ``r`` (over whatever ``moves`` ranges over). The same operator
+    serves one state (``moves`` over ``x', y'``) and every state at once (over ``x, y, x', y'``).
+    """
+    bdd = g.bdd
+    n_goals = len(g.sys_goals)
+    after = (rank + 1) % n_goals
+    reaching = moves & goal(rank)
+    staying = moves & ~reaching
+    # new states: the moves that satisfy the most goals in a row first (rank, rank + 1, ..)
+    further = [reaching]
+    while len(further) < n_goals:
+        deeper = further[-1] & goal((rank + len(further)) % n_goals)
+        if deeper == bdd.false:
+            break
+        further.append(deeper)
+    progress = further[::-1]
+    tiers = []
+    if known is not None:
+        landing = reaching & ~goal(after) if n_goals > 1 else reaching
+        tiers = [landing & known[0], staying & known[1]]
+    tiers += [*progress, staying] if prefer == "progress" else [staying, *progress]
+    chosen = bdd.false
+    covered = bdd.false
+    for tier in tiers:
+        tier = tier & ~covered
+        if tier != bdd.false:
+            chosen = chosen | tier
+            covered = covered | bdd.exist(g.sys_primed, tier)
+    return first_per(bdd, chosen, g.sys_primed)
 
 
 class _Enumeration:
@@ -173,31 +215,9 @@ class _Enumeration:
 
     def choose(self, here: dict[str, bool], rank: int, moves: Node, prefer: Preference) -> Node:
         """ONE move per environment move, from the first non-empty tier (see the module)."""
-        bdd = self.bdd
         after = (rank + 1) % self.n_goals
-        reaching = moves & self.goal_at(rank, here)
-        staying = moves & ~reaching
-        landing = reaching
-        if self.n_goals > 1:
-            landing = reaching & ~self.goal_at(after, here)
-        # new states: the moves that satisfy the most goals in a row first (rank, rank + 1, ..)
-        further = [reaching]
-        while len(further) < self.n_goals:
-            deeper = further[-1] & self.goal_at((rank + len(further)) % self.n_goals, here)
-            if deeper == bdd.false:
-                break
-            further.append(deeper)
-        progress = further[::-1]
-        tiers = [landing & self.visited[after], staying & self.visited[rank]]
-        tiers += [*progress, staying] if prefer == "progress" else [staying, *progress]
-        chosen = bdd.false
-        covered = bdd.false
-        for tier in tiers:
-            tier = tier & ~covered
-            if tier != bdd.false:
-                chosen = chosen | tier
-                covered = covered | bdd.exist(self.g.sys_primed, tier)
-        return _first_per_input(self.g, chosen)
+        known = (self.visited[after], self.visited[rank])
+        return choose(self.g, moves, rank, lambda r: self.goal_at(r, here), prefer, known)
 
     def run(self, semantics: Semantics, prefer: Preference) -> Automaton:
         g = self.g

@@ -5,14 +5,15 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
 
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.table import Table
 
 from fprimepy.errors import FprimepyError, InputError
 from fprimepy.logic import Automaton, GR1Game
+from fprimepy.logic.symbolic_automaton import SymbolicAutomaton
 from fprimepy.synth.backend import Node
+from fprimepy.synth.controller import build_controller
 from fprimepy.synth.explicit import Preference, enumerate_automaton
 from fprimepy.synth.fixpoint import Semantics, WinningRegion, losing_initial_states, solve_fixpoint
 from fprimepy.synth.progress import FixpointProgress
@@ -63,7 +64,8 @@ class Solution:
 
     ``symbolic`` gives the BDDs of the game (for diagnosis and verification); ``winning`` the
     exact winning set (computed on first use after an early exit); ``strategy()`` the explicit
-    automaton (raises :class:`Unrealizable` when there is none).
+    automaton and ``controller()`` the symbolic one (both raise :class:`Unrealizable` when there
+    is none).
     """
 
     realizable: bool
@@ -74,6 +76,7 @@ class Solution:
     stats: SolveStats = field(default_factory=SolveStats)
     _strategy: SymbolicStrategy | None = None
     _automata: dict[str, Automaton] = field(default_factory=dict)
+    _controller: SymbolicAutomaton | None = None
 
     @property
     def game(self) -> GR1Game:
@@ -139,9 +142,19 @@ class Solution:
             self.stats.strategy_s += time.perf_counter() - start
         return self._automata[prefer]
 
-    def dump_strategy(self, path: str | Path) -> None:
-        """Write the symbolic strategy with dd's dump (see :meth:`SymbolicStrategy.dump`)."""
-        self.symbolic_strategy().dump(path)
+    def controller(self) -> SymbolicAutomaton:
+        """The symbolic strategy the executor can run (memoised; see
+        :func:`~fprimepy.synth.controller.build_controller`).
+
+        Raises:
+            Unrealizable: if the game is unrealizable.
+        """
+        if self._controller is None:
+            symbolic = self.symbolic_strategy()
+            start = time.perf_counter()
+            self._controller = build_controller(symbolic, self.semantics)
+            self.stats.strategy_s += time.perf_counter() - start
+        return self._controller
 
     def __rich_console__(self, console: Console, options: ConsoleOptions) -> RenderResult:
         verdict = "realizable" if self.realizable else "unrealizable"

@@ -11,18 +11,16 @@ takes the moves of the *first* entry that covers it, so the robot always makes p
 
 :class:`SymbolicStrategy` keeps, per goal, the ordered list of cases ``(when, target)``: in the
 (state, env move) pairs ``when`` the system moves into ``target`` (slugs's ``strategyDumpingData``).
-The per-goal relations ``moves[j](x, y, x', y')`` are built from them only on demand (for a dump):
-they are much larger than the cases (AMBA 3: ~100k nodes per goal, and most of the extraction
-time). :func:`fprimepy.synth.explicit.enumerate_automaton` turns the cases into an explicit
-:class:`~fprimepy.logic.Automaton`.
+The per-goal relations ``moves[j](x, y, x', y')`` are built from them only on demand (for the
+symbolic controller): they are much larger than the cases (AMBA 3: ~100k nodes per goal, and
+most of the extraction time). :func:`fprimepy.synth.explicit.enumerate_automaton` turns the
+cases into an explicit :class:`~fprimepy.logic.Automaton`,
+:func:`fprimepy.synth.controller.build_controller` into a symbolic one.
 """
 
 from __future__ import annotations
 
-import json
-import os
 from dataclasses import dataclass
-from pathlib import Path
 
 from fprimepy.synth.backend import Node
 from fprimepy.synth.fixpoint import WinningRegion
@@ -62,39 +60,6 @@ class SymbolicStrategy:
                     relation = relation | (case.when & case.target & g.sys_trans)
                 self._moves.append(relation & g.env_trans)
         return self._moves
-
-    def dump(self, path: str | Path) -> None:
-        """Write the relations (and ``z``) with dd's JSON dump, and a sidecar ``.vars.json``.
-
-        The sidecar names the environment and system variables, their primed copies and the roots
-        (``z``, ``goal_0`` ..), so another process can load the file with ``bdd.load``; roots
-        that are constant (TRUE/FALSE) are listed under ``constants`` instead of being dumped.
-        """
-        path = Path(path)
-        bdd = self.game.bdd
-        named = {"z": self.z} | {f"goal_{j}": m for j, m in enumerate(self.moves)}
-        # dd's JSON loader cannot read constant roots: those go to the sidecar
-        constants = {k: u == bdd.true for k, u in named.items() if u in (bdd.true, bdd.false)}
-        roots = {k: u for k, u in named.items() if k not in constants}
-        # written atomically: a temporary file in the same folder, then a rename
-        partial = path.with_name(f".{path.name}.partial")
-        if roots:
-            bdd.dump(str(partial), roots=roots, filetype="json")
-        else:
-            partial.write_text(json.dumps({"level_of_var": {}, "roots": {}}) + "\n")
-        sidecar = {
-            "env_vars": list(self.game.env_vars),
-            "sys_vars": list(self.game.sys_vars),
-            "primed": self.game.primes,
-            "roots": list(named),
-            "constants": constants,
-            "goal_count": len(self.cases),
-        }
-        sidecar_path = path.with_suffix(".vars.json")
-        sidecar_partial = sidecar_path.with_name(f".{sidecar_path.name}.partial")
-        sidecar_partial.write_text(json.dumps(sidecar, indent=1) + "\n")
-        os.replace(partial, path)
-        os.replace(sidecar_partial, sidecar_path)
 
 
 def build_strategy(g: SymbolicGame, region: WinningRegion) -> SymbolicStrategy:

@@ -149,3 +149,21 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
     assert "Traceback" not in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1
     assert "not an F Prime framework" in run.stderr
+
+
+def test_a_mission_on_a_symbolic_strategy_is_refused_in_one_line_and_nothing_is_written(
+    framework: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from fprimepy.cli import main
+
+    spec = Path(__file__).resolve().parents[2] / "specs" / "rescap" / "rescap.yaml"
+    dep = tmp_path / "dep"
+    assert main(["generate", str(spec), "-d", str(dep), "--strategy", "symbolic"]) == 0
+    capsys.readouterr()
+    out = tmp_path / "p"
+    args = ["fpp", "project", str(dep / "topology.yaml"), "-o", str(out)]
+    assert main([*args, "--fprime-root", str(framework)]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "a symbolic strategy (119 states on BDDs) has no C++ version" in line
+    assert line.endswith("generate with --strategy explicit")
+    assert not out.exists()

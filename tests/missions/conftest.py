@@ -1,8 +1,8 @@
 """Generated missions, made once per test session by the real generator (real synthesis).
 
 The subjects of the conformance tests are the deployments a user gets from ``fprimepy generate``:
-the four missions of ``specs/`` (ResCap, the ResCap/ResCar team, the alarm team, the landmine team)
-and two LTLMoP corpus projects (``firefighting``, ``grocery``) with scenarios of the tests' own.
+the four missions of ``specs/`` (ResCap, the ResCap/ResCar team, the alarm team, the landmine team),
+ResCap again on a symbolic strategy, and two LTLMoP corpus projects (``firefighting``, ``grocery``) with scenarios of the tests' own.
 """
 
 from __future__ import annotations
@@ -30,6 +30,8 @@ class Mission:
     spec: Path
     scenario: Path
     title: str | None = None
+    #: ``fprimepy generate --strategy``: the kind of strategy the mission runs
+    strategy: str = "auto"
 
     @property
     def is_team(self) -> bool:
@@ -40,6 +42,14 @@ def missions() -> list[Mission]:
     found = [
         Mission(
             "rescap", SPECS / "rescap" / "rescap.yaml", SPECS / "rescap" / "scenario.yaml", "ResCap"
+        ),
+        # the same mission on a symbolic strategy (BDDs stepped by the executor, not enumerated)
+        Mission(
+            "rescap-symbolic",
+            SPECS / "rescap" / "rescap.yaml",
+            SPECS / "rescap" / "scenario.yaml",
+            "ResCap",
+            strategy="symbolic",
         ),
         Mission(
             "rescap-rescar",
@@ -82,6 +92,7 @@ def generated(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Path]
             folder = tmp_path_factory.mktemp(name) / "dep"
             args = ["generate", str(mission.spec), "-d", str(folder), "--autostart", "1"]
             args += ["--nodes", "--scenario", str(mission.scenario)]
+            args += ["--strategy", mission.strategy]
             if mission.title:
                 args += ["--title", mission.title]
             assert main(args) == 0, f"fprimepy generate {mission.spec} failed"

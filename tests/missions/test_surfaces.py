@@ -315,3 +315,32 @@ def test_e_the_two_robot_story_on_three_nodes_is_the_in_process_one(
         at = later[0]
     moves_after = [t for t in texts[at:] if t.startswith("[ResCap] Arrived at")]
     assert moves_after, "ResCap does not patrol again"
+
+
+def test_the_symbolic_mission_shows_the_numbers_of_the_states_its_strategy_file_describes(
+    generated: Callable[[str], Path],
+    played: Callable[[str], tuple[Path, list[dict[str, object]]]],
+) -> None:
+    """ResCap on a symbolic strategy: only the BDD file is written, and every state number the
+    executor (on its node) shows decodes, in this process, to the state its text describes."""
+    from fprimepy.formats import read_strategy
+    from fprimepy.logic import SymbolicAutomaton
+
+    config = generated("rescap-symbolic") / "rescap" / "config"
+    assert json.loads((config / "mission.json").read_text())["strategy"] == (
+        "config/strategy.bdd.json"
+    )
+    assert not (config / "strategy.json").exists() and not (config / "strategy.aut").exists()
+    strategy = read_strategy(config / "strategy.bdd.json")
+    assert isinstance(strategy, SymbolicAutomaton)
+    _, records = played("rescap-symbolic")
+    shown = [str(r["text"]) for r in records if r["event"] == "SHOW_TRANSITION"]
+    assert len(shown) >= 10
+    for text in shown:
+        number = int(text.split("State #", 1)[1].split(" ", 1)[0])
+        state = strategy.state(number)
+        assert f"@Region: {strategy.region(number)}(" in text, text
+        for action in ("attack", "take_photo"):
+            assert f"{action}[{int(state.outputs[action])}]" in text, text
+        for sensor in ("enemy", "ground_casualty"):
+            assert f"{sensor}[{int(state.inputs[sensor])}]" in text, text

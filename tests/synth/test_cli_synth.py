@@ -92,8 +92,25 @@ def test_explain_of_a_realizable_spec_has_nothing_to_replay() -> None:
 def test_explicit_strategy_past_max_states_exits_1_and_suggests_symbolic(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
+    out = tmp_path / "grid.aut"
+    assert main(["synth", "--slugsin", str(GRID), "--max-states", "5", "-o", str(out)]) == 1
+    assert "more than 5 states: keep it symbolic with --symbolic FILE" in capsys.readouterr().err
+    assert not out.exists()
+
+
+@pytest.mark.usefixtures("corpus")
+def test_symbolic_writes_a_verified_strategy_that_verify_accepts(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     dump = tmp_path / "grid.bdd.json"
     args = ["synth", "--slugsin", str(GRID), "--max-states", "5", "--symbolic", str(dump)]
-    assert main(args) == 1
-    assert "more than 5 states: keep it symbolic with --symbolic FILE" in capsys.readouterr().err
-    assert dump.with_suffix(".vars.json").exists()
+    assert main(args) == 0  # nothing enumerated: the explicit budget does not apply
+    out = capsys.readouterr().out
+    assert "symbolic strategy: 111 states, 418 transitions" in out
+    assert (
+        "OK: the strategy satisfies the specification (111 reachable of 111 states, 418 transitions"
+        in out
+    )
+    assert f"symbolic strategy written to {dump}" in out
+    assert main(["verify", "--slugsin", str(GRID), str(dump)]) == 0
+    assert "OK: the strategy satisfies the specification" in capsys.readouterr().out

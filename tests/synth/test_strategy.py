@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
 
 from fprimepy.logic import GR1Game
@@ -115,17 +112,3 @@ def test_corpus_strategy_is_winning(name: str, check_strategy: Checker) -> None:
 def test_grid_4x4_strategy_is_smaller_than_slugs() -> None:
     aut = solve(read_slugsin(CORPUS / "grid_4x4_k2.slugsin")).strategy()
     assert len(aut) < 193  # slugs --explicitStrategy: 193 states
-
-
-def test_symbolic_strategy_dumps_with_a_variable_sidecar(tmp_path: Path) -> None:
-    solution = solve(door_game())
-    path = tmp_path / "strategy.json"
-    solution.dump_strategy(path)
-    sidecar = json.loads(path.with_suffix(".vars.json").read_text())
-    assert sidecar["roots"] == ["z", "goal_0", "goal_1"]
-    assert sidecar["constants"] == {"z": True}
-    assert sidecar["primed"] == {"door_open": "door_open'", "in_b": "in_b'"}
-    loaded = solution.symbolic.bdd.load(str(path))
-    assert loaded == {"goal_0": solution.symbolic_strategy().moves[0]} | {
-        "goal_1": solution.symbolic_strategy().moves[1]
-    }

@@ -86,7 +86,7 @@ def test_missing_files_are_bad_input(
     game: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["verify", "--slugsin", str(game), str(tmp_path / "none.aut")]) == 2
-    assert "cannot read the automaton" in capsys.readouterr().err
+    assert "cannot read the strategy" in capsys.readouterr().err
     assert main(["verify", str(tmp_path / "none.slugsin"), str(tmp_path / "none.aut")]) == 2
     assert "no such specification file" in capsys.readouterr().err
 
@@ -123,3 +123,27 @@ def test_ltlmop_spec_and_solver_strategy(
     path.write_text(text)
     assert main(["verify", str(FIREFIGHTING), str(path), "--semantics", "robotics"]) == 1
     assert "missing successor" in capsys.readouterr().out
+
+
+def test_a_symbolic_strategy_is_verified_and_a_wrong_one_exits_1(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import dataclasses
+
+    from fprimepy.formats import to_bdd_json
+    from fprimepy.formats.slugsin import read_slugsin
+    from fprimepy.synth import solve
+
+    game_file = tmp_path / "alarm.slugsin"
+    game_file.write_text(SLUGSIN)
+    controller = solve(read_slugsin(game_file)).controller()
+    good, wrong = tmp_path / "good.bdd.json", tmp_path / "wrong.bdd.json"
+    good.write_text(to_bdd_json(controller))
+    silent = ~controller.bdd.var("alarm'")  # never sounds the alarm: breaks safety and the goal
+    wrong.write_text(to_bdd_json(dataclasses.replace(controller, moves=(silent,))))
+    assert main(["verify", "--slugsin", str(game_file), str(good)]) == 0
+    assert "OK: the strategy satisfies the specification" in capsys.readouterr().out
+    assert main(["verify", "--slugsin", str(game_file), str(wrong)]) == 1
+    out = capsys.readouterr().out
+    assert out.startswith("WRONG: ")
+    assert "safety violation: goal counter 0: the move " in out

@@ -30,14 +30,19 @@ semantics, as in ``reference/synthesis.md``):
   ``relation_ratio``): fprimepy's cases and then its relations, one per goal within both players'
   safety (``SymbolicStrategy.moves``, what a dump writes), the artifact closest to omega's
   transducer, against the same omega transducer.
-* fprimepy's explicit strategy (first repetition only, no omega counterpart; ``states``,
-  ``explicit_s``): ``Solution.strategy()`` as fprimepy computes it, capped at ``--max-states``
-  states and ``--max-transitions`` transitions, a budget of enumerated work rather than seconds,
-  so that ``states`` is the same on every machine, however loaded: past the cap ``states`` is
-  null and the row's notes say so. Measured: grid 16x16 1,541 states (slugs 3,173), GenBuf 5
-  6,855 (slugs 7,553), AMBA 2 18,871 in 65-210 s by load (slugs 22,506); GenBuf 10 passes the
-  25,000 states of the default cap (more than 179,693 states at 5 M transitions; slugs's
-  explodes too), as do GenBuf 20 and AMBA 3.
+* fprimepy's strategies (first repetition only, no omega counterpart), both deterministic:
+  the explicit one (``explicit_states``, ``explicit_s``): ``Solution.strategy()`` as fprimepy
+  computes it, capped at ``--max-states`` states and ``--max-transitions`` transitions, a budget
+  of enumerated work rather than seconds, so that it is the same on every machine, however
+  loaded (past the cap null, and the row's notes say so); the symbolic one the executor can run
+  instead (``symbolic_states``, ``symbolic_s``, ``symbolic_verified``):
+  ``Solution.controller()``, its reachable states counted on BDDs and checked by
+  ``verify_symbolic``. ``states`` is the explicit count when there is one, else the symbolic one
+  (``strategy`` says which): what ``fprimepy generate`` would run. Measured: grid 16x16 1,541
+  explicit states (slugs 3,173), GenBuf 5 6,855 (slugs 7,553), AMBA 2 18,871 in 65-210 s by load
+  (slugs 22,506); GenBuf 10 passes the 25,000 states of the default cap (more than 179,693
+  states at 5 M transitions; slugs's explodes too) and runs symbolically: 543,723 states, built
+  in about a second.
 * slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
   as a whole process (parsing and BDD build included, so a little in slugs's disfavour), against
   fprimepy's ``build_s + solve_s``; in the round robin after omega.
@@ -60,7 +65,7 @@ The LAST line printed is the JSON summary (``harness.print_summary``)::
     {"bench": "synth", "reps": 3, "load": {...}, "figures": {"solve/GAME": {"baseline": omega,
      "ours": fprimepy, "ratio": .., ...}, "strategy/GAME": {...}}, "solve_ratio_geomean": G,
      "strategy_ratio_geomean": S, "relation_ratio_geomean": R, "results": [{"game",
-     "realizable", "solve_s", "omega_solve_s", "ratio", "states", "strategy_s",
+     "realizable", "solve_s", "omega_solve_s", "ratio", "states", "strategy", "strategy_s",
      "omega_strategy_s", "strategy_ratio", ...}, ...]}
 """
 
@@ -136,13 +141,20 @@ def _worker_fprimepy(name: str, explicit: bool, max_states: int, max_transitions
     _emit(relation_s=time.perf_counter() - start)
     if not explicit:
         return
+    from fprimepy.verify import verify_symbolic
+
+    start = time.perf_counter()
+    controller = solution.controller()
+    symbolic_s = time.perf_counter() - start
+    verified = verify_symbolic(game, controller).ok
+    _emit(symbolic_s=symbolic_s, symbolic_states=len(controller), symbolic_verified=verified)
     start = time.perf_counter()
     try:
         automaton = solution.strategy(max_states=max_states, max_transitions=max_transitions)
         states: int | None = len(automaton)
     except OverflowError:
         states = None
-    _emit(explicit_s=time.perf_counter() - start, states=states)
+    _emit(explicit_s=time.perf_counter() - start, explicit_states=states)
 
 
 def _worker_omega(path: Path, semantics: str = "standard") -> None:
@@ -335,11 +347,13 @@ def main() -> None:
             notes[name].add("VERDICTS DIFFER (fprimepy, omega)")
         if "slugs_realizable" in first and first["slugs_realizable"] != realizable:
             notes[name].add("VERDICTS DIFFER (fprimepy, slugs)")
-        if realizable and "explicit_s" in first and first.get("states") is None:
+        if realizable and "explicit_s" in first and first.get("explicit_states") is None:
             notes[name].add(
                 f"explicit strategy > {args.max_states} states or > {args.max_transitions} transitions"
-                " (not enumerated: it explodes)"
+                " (not enumerated: it explodes); states: the symbolic strategy's"
             )
+        if realizable and first.get("symbolic_verified") is False:
+            notes[name].add("THE SYMBOLIC STRATEGY FAILED VERIFICATION")
         result: dict[str, Any] = {"game": name, "realizable": realizable}
         for r in rows:
             if isinstance(r.get("strategy_s"), float) and isinstance(r.get("relation_s"), float):
@@ -358,7 +372,17 @@ def main() -> None:
                 if len(c.ours_runs) < args.reps:
                     notes[name].add(f"{figure}: {len(c.ours_runs)} of {args.reps} runs finished")
         result["relation_s"] = _median(_values(rows, "relation_s"))
-        result["states"] = first.get("states") if realizable else None
+        explicit_states = first.get("explicit_states") if realizable else None
+        symbolic_states = first.get("symbolic_states") if realizable else None
+        # the strategy the executor would run: the explicit one when it was enumerated
+        result["states"] = explicit_states if explicit_states is not None else symbolic_states
+        result["strategy"] = (
+            None if result["states"] is None else "explicit" if explicit_states else "symbolic"
+        )
+        result["explicit_states"] = explicit_states
+        result["symbolic_states"] = symbolic_states
+        result["symbolic_verified"] = first.get("symbolic_verified") if realizable else None
+        result["symbolic_s"] = _median(_values(rows[:1], "symbolic_s"))
         result["explicit_s"] = _median(_values(rows[:1], "explicit_s"))
         result["build_s"] = _median(_values(rows, "build_s"))
         result["omega_build_s"] = _median(_values(rows, "omega_build_s"))

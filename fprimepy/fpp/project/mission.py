@@ -27,6 +27,7 @@ from fprimepy.errors import InputError, Location
 from fprimepy.fpp.project.cpp import CppClass, handlers, namespace_close, namespace_open
 from fprimepy.fpp.project.deployment import TICK
 from fprimepy.fpp.symbols import Symbols
+from fprimepy.logic import Automaton
 from fprimepy.topology import Topology
 
 __all__ = ("MissionCode", "mission_code")
@@ -156,6 +157,12 @@ def _executor(g: _Gen, ex: Any, where: Location) -> MissionCode:
     aut = ex.aut
     if aut is None:
         raise InputError(f"{ex.name}: the executor has no strategy to compile", where)
+    if not isinstance(aut, Automaton):
+        raise InputError(
+            f"{ex.name}: a symbolic strategy ({len(aut)} states on BDDs) has no C++ version; "
+            "the C++ executor compiles an explicit table: generate with --strategy explicit",
+            where,
+        )
     if ex.rng is not None:
         raise InputError(f"{ex.name}: a seeded random successor choice has no C++ version", where)
     if ex.signals:
