@@ -38,6 +38,7 @@ Node: TypeAlias = Any
 """A ``dd`` BDD node."""
 
 _CACHED = 4096  # decoded states kept (the executor and the simulator revisit a few)
+_COUNTED = 1 << 16  # path counts kept (each keeps its BDD node alive)
 
 
 def primed(name: VarName) -> str:
@@ -100,6 +101,8 @@ class SymbolicAutomaton:
         key = (u, free)
         found = self._counts.get(key)
         if found is None:
+            if len(self._counts) >= _COUNTED:  # a long run: start again rather than grow
+                self._counts.clear()
             found = self._counts[key] = int(self.bdd.count(u, nvars=free))
         return found
 
@@ -301,10 +304,6 @@ class SymbolicAutomaton:
                 assert sid is not None
                 return sid, {v: found[primed(v)] for v in self.env_vars}
         return None
-
-    def node_count(self) -> int:
-        """The BDD nodes of the whole strategy (shared nodes counted once)."""
-        return len(self.bdd)
 
 
 class _States(Mapping[StateId, AutState]):

@@ -29,9 +29,13 @@ PHASES = (
 
 
 @pytest.mark.slow
-def test_a_3x3_grid_reports_every_phase() -> None:
+@pytest.mark.parametrize("strategy", ["auto", "symbolic"])
+def test_a_3x3_grid_reports_every_phase(strategy: str) -> None:
     done = subprocess.run(
-        [sys.executable, str(SCALE), "--sizes", "3", "--changes", "10", "--timeout", "120"],
+        [
+            *(sys.executable, str(SCALE), "--sizes", "3", "--changes", "10", "--timeout", "120"),
+            *("--strategy", strategy),
+        ],
         capture_output=True,
         text=True,
         timeout=300,
@@ -43,6 +47,7 @@ def test_a_3x3_grid_reports_every_phase() -> None:
     [result] = data["results"]
     assert result["notes"] == [], result["notes"]
     assert result["n"] == 3 and result["regions"] == 9 and result["goals"] == 8
+    assert result["strategy"] == strategy
     for key in PHASES:
         assert isinstance(result[key], float) and result[key] > 0, key
     assert result["total_s"] == pytest.approx(result["generate_s"] + result["startup_s"], abs=2e-3)

@@ -44,12 +44,14 @@ def test_a_long_random_run_is_the_same_on_the_written_and_the_read_strategy() ->
     written = solve(door_game()).controller()
     read = from_bdd_json(to_bdd_json(written))
     rng = random.Random(3)
-    a = b = written.initial_state({})
-    assert a is not None and a == read.initial_state({})
+    first = written.initial_state({})
+    assert first is not None and first == read.initial_state({})
+    here = first
     for _ in range(100):
-        sensed = rng.choice(moves_of(written, a))
-        a, b = written.step(a, sensed), read.step(b, sensed)
+        sensed = rng.choice(moves_of(written, here))
+        a, b = written.step(here, sensed), read.step(here, sensed)
         assert a is not None and a == b
+        here = a
 
 
 def test_each_node_is_one_line_and_refers_only_to_earlier_ones() -> None:

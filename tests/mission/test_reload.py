@@ -16,7 +16,7 @@ from fprimepy import CmdResponse, EventRecord
 from fprimepy.components.mission import Assumption, Executor
 from fprimepy.components.mission import executor as executor_module
 from fprimepy.formats import write_automaton
-from fprimepy.logic import Automaton, AutState, Implies, Next, Not, Var
+from fprimepy.logic import Automaton, AutState, Implies, Next, Not, Strategy, Var
 from tests.mission.parts import patrol
 from tests.mission.test_executor import deployment
 
@@ -201,7 +201,7 @@ async def test_a_strategy_loads_off_the_loop_while_the_deployment_answers_and_ti
     release, reading = threading.Event(), threading.Event()
     load = Executor._load
 
-    def slow_load(self: Executor, path: str) -> Automaton:
+    def slow_load(self: Executor, path: str) -> Strategy:
         reading.set()
         release.wait(3.0)  # a big file: on the event loop, everything would wait for it
         return load(self, path)

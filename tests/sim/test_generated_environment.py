@@ -69,6 +69,7 @@ def test_the_generated_environment_offers_only_inputs_the_strategy_accepts(
         "changed now and then, only as the strategy accepts)"
     ) in logged
     aut = result.robots[0].automaton
+    assert isinstance(aut, Automaton)
     changes = _changes(result)
     assert len(changes) >= 4
     for event, state, sensed in changes:

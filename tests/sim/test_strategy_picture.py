@@ -40,6 +40,7 @@ def test_transitions_are_counted_as_verify_counts_them_self_loops_included() -> 
 def test_the_picture_counts_the_transitions_verify_counts(spec: Path) -> None:
     mission = synthesize_mission(compile_mission(spec))
     assert mission.report is not None and mission.report.ok
+    assert isinstance(mission.strategy, Automaton)  # small: auto keeps it explicit
     states, transitions, loops = strategy_counts(mission.strategy)
     # before, the picture counted the transitions between two different states (rescap: 349)
     assert (states, transitions) == (mission.report.states, mission.report.transitions)
@@ -93,6 +94,7 @@ def test_the_pictures_name_regions_and_goals(tmp_path: Path) -> None:
         "left/nofly",
     ]
     aut = synthesize_mission(compiled, verify_strategy=False).strategy
+    assert isinstance(aut, Automaton)
     points = {p.name: p.point for p in compiled.decomposition.pieces}
     goals = goal_sentences(compiled)
     dot, png = write_strategy_pictures(aut, tmp_path, "ResCap", points, places=places, goals=goals)

@@ -7,7 +7,7 @@ import random
 
 import pytest
 
-from fprimepy.logic import Not, SymbolicAutomaton, Var
+from fprimepy.logic import Formula, Not, SymbolicAutomaton, Var
 from fprimepy.logic.game import Conjunct
 from fprimepy.synth import Solution, read_slugsin, solve
 from fprimepy.synth.explicit import first_per
@@ -169,7 +169,7 @@ def test_the_checker_refuses_a_strategy_over_other_variables() -> None:
 
 def test_the_checker_builds_formulas_nested_thirty_thousand_deep() -> None:
     game = door_game()
-    deep = Var("in_b")
+    deep: Formula = Var("in_b")
     for _ in range(30_000):
         deep = Not(Not(deep))
     goals = (Conjunct(deep, game.sys_liveness[0].origin), game.sys_liveness[1])

@@ -2,7 +2,8 @@
 
     .venv/bin/python tools/bench/scale.py [--sizes 5,10,20,30] [--timeout 300] [--changes 100]
                                           [--patrol auto|all|third] [--max-states 1000000]
-                                          [--reps 3] [--keep DIR]
+                                          [--strategy auto|explicit|symbolic] [--reps 3]
+                                          [--keep DIR]
 
 For each N a mission project is written into a temporary folder: a map of N x N disjoint 10 m
 squares ``r_I_J`` (``I`` the row, ``J`` the column), the options that make big maps practical
@@ -33,9 +34,11 @@ virtualenv), and is timed on the wall clock; each child's peak RSS comes from ``
   is true when both answers (exit 0 realizable, 3 unrealizable) agree; ``slugs_s`` times a
   ``slugs`` executable on the export when one is on PATH (normally not: null);
 * ``synth_s``: ``fprimepy synth PROJECT -o strategy.aut --max-states M`` (the explicit strategy
-  and its independent verification); ``states`` is the strategy's size it prints;
-* ``generate_s``: ``fprimepy generate PROJECT -d DIR`` into a fresh folder (so no strategy is
-  reused): compile, synthesis, verification and the files written;
+  and its independent verification; with ``--strategy symbolic``, ``--symbolic FILE``: the
+  symbolic one and its check on BDDs); ``states`` is the strategy's size it prints;
+* ``generate_s``: ``fprimepy generate PROJECT -d DIR --strategy S`` into a fresh folder (so no
+  strategy is reused): compile, synthesis, verification and the files written; ``strategy``
+  says which kind was asked for (``--strategy``, default ``auto``);
 * ``startup_s``: from launching ``fprimepy run DIR/topology.yaml --serve 127.0.0.1:0 --autostart
   0`` to its ``ground link: serving on`` line; ``running_s``: to the executor's ``INIT_SUCC``
   event (the strategy is executing); the child is then stopped with SIGTERM;
@@ -359,6 +362,7 @@ def measure(
         "regions": regions,
         "goals": goals,
         "patrol": patrol,
+        "strategy": args.strategy,
         "patrol_is": "every region but the obstacle" if patrol == "all" else "every third region",
         "obstacle": obstacle(n),
     }
@@ -425,22 +429,22 @@ def measure(
         slugs = shutil.which("slugs")
         if slugs is not None:
             phase("slugs_s", [slugs, "--sysInitRoboticsSemantics", str(slugsin)], (0, 1, 10, 20))
+    written = (
+        ["--symbolic", str(folder / "strategy.bdd.json")]
+        if args.strategy == "symbolic"
+        else ["-o", str(folder / "strategy.aut")]
+    )
     synth = phase(
         "synth_s",
-        [
-            fp,
-            "synth",
-            str(project),
-            "-o",
-            str(folder / "strategy.aut"),
-            "--max-states",
-            str(args.max_states),
-        ],
+        [fp, "synth", str(project), *written, "--max-states", str(args.max_states)],
     )
     states = re.search(r"strategy: (\d+) states", synth.out) if synth is not None else None
     result["states"] = int(states.group(1)) if states else None
     deployment = folder / "deployment"
-    gen = phase("generate_s", [fp, "generate", str(project), "-d", str(deployment)])
+    gen = phase(
+        "generate_s",
+        [fp, "generate", str(project), "-d", str(deployment), "--strategy", args.strategy],
+    )
     if gen is not None and result["states"] is None:
         states = re.search(r"strategy: (\d+) states", gen.out)
         result["states"] = int(states.group(1)) if states else None
@@ -562,6 +566,13 @@ def main(argv: Sequence[str] | None = None) -> None:
         help=f"the regions visited: auto is all below N = {AUTO_THIRD_FROM}, third from it on",
     )
     parser.add_argument("--max-states", type=int, default=1_000_000, help="for synth_s")
+    parser.add_argument(
+        "--strategy",
+        choices=("auto", "explicit", "symbolic"),
+        default="auto",
+        help="the strategy fprimepy generate writes (and synth_s computes: symbolic with "
+        "--symbolic), so that the executor's reaction is measured on either kind",
+    )
     parser.add_argument("--keep", metavar="DIR", help="write the projects here and keep them")
     parser.add_argument("--reaction-child", metavar="DIR", help=argparse.SUPPRESS)
     add_reps_argument(parser)
