@@ -149,17 +149,23 @@ _FIRST_PIECE = 1 << 10
 _LARGEST_PIECE = 1 << 16
 
 
+_DEEP = (None, -1)
+"""What :func:`_piece` returns for a container nested deeper than the C decoder goes."""
+
+
 def _piece(text: str, at: int) -> tuple[Any, int] | None:
     """The JSON container at ``at`` and where it ends, parsed by the C decoder from a slice of at
     most :data:`_LARGEST_PIECE` characters; ``None`` if it is larger, bad, or not a container (a
-    scalar cut by a slice could look whole)."""
+    scalar cut by a slice could look whole); :data:`_DEEP` if it is nested too deep."""
     if text[at : at + 1] not in ("{", "["):
         return None
     size = _FIRST_PIECE
     while size <= _LARGEST_PIECE:
         try:
             value, end = _DECODER.raw_decode(text[at : at + size])
-        except (json.JSONDecodeError, RecursionError):
+        except RecursionError:
+            return _DEEP  # a larger slice is no shallower
+        except json.JSONDecodeError:
             if at + size >= len(text):
                 return None
             size *= 4
@@ -181,12 +187,25 @@ def loads_in_pieces(text: str) -> Any:
     if len(text) <= _LARGEST_PIECE:
         return json.loads(text)
 
-    def value_at(at: int) -> tuple[Any, int, bool]:
-        """The value at ``at`` (an empty container to fill when it is large), its end (after the
-        opening bracket of a large container), and whether it is such a container."""
-        got = _piece(text, at)
-        if got is not None:
-            return got[0], got[1], False
+    # below a container nested too deep for the C decoder, its descendants are walked here and
+    # tried again only 1, 2, 4, .. levels further down (a 100,000-deep list: 17 tries, not 100,000)
+    deep_from: int | None = None
+    next_try, gap = 0, 1
+
+    def value_at(at: int, depth: int) -> tuple[Any, int, bool]:
+        """The value at ``at``, ``depth`` containers deep (an empty container to fill when it is
+        large), its end (after the opening bracket of a large container), and whether it is
+        such a container."""
+        nonlocal deep_from, next_try, gap
+        if deep_from is not None and depth <= deep_from:
+            deep_from, next_try, gap = None, 0, 1
+        if depth >= next_try:
+            got = _piece(text, at)
+            if got is _DEEP:
+                deep_from = depth if deep_from is None else deep_from
+                next_try, gap = depth + gap, gap * 2
+            elif got is not None:
+                return got[0], got[1], False
         opening = text[at : at + 1]
         if opening == "{":
             return {}, at + 1, True
@@ -203,7 +222,7 @@ def loads_in_pieces(text: str) -> Any:
         assert found is not None
         return found.end()
 
-    result, at, large = value_at(skip(0))
+    result, at, large = value_at(skip(0), 0)
     frames: list[list[Any]] = [[result, False]] if large else []  # [container, has an item]
     while frames:
         frame = frames[-1]
@@ -226,10 +245,10 @@ def loads_in_pieces(text: str) -> Any:
             at = skip(at)
             if not text.startswith(":", at):
                 raise fail("Expecting ':' delimiter", at)
-            value, at, large = value_at(skip(at + 1))
+            value, at, large = value_at(skip(at + 1), len(frames))
             container[key] = value
         else:
-            value, at, large = value_at(at)
+            value, at, large = value_at(at, len(frames))
             container.append(value)
         if large:
             frames.append([value, False])
