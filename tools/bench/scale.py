@@ -53,18 +53,19 @@ user runs (``fprimepy generate`` compiles, synthesizes and verifies itself). ``p
 the largest peak RSS of the children of that size; ``rss_mb`` gives it per phase. A phase that
 fails or exceeds ``--timeout`` seconds gives null and a line in ``notes``, never a crash.
 
-Measured on the 2-core machine with the test suite running beside it (load 2-4), 2026-12-17:
+Measured on the 2-core machine, quiet (load 0.6-1.1), 2026-12-17, with slugs built from its
+public source on PATH (so ``realizability/nN`` is against slugs):
 
-=====  =======  ========  =========  ======  ========  =================  ===================
-N      goals    compile   realiz.    states  total_s   reaction median    realizability ratio
-=====  =======  ========  =========  ======  ========  =================  ===================
-20     399      4.4 s     10.3 s     6,401   46.1 s    0.28 ms            0.23 against omega
-30     300      3.7 s     27.9 s     13,457  61.4 s    0.35 ms            0.15 against omega
-=====  =======  ========  =========  ======  ========  =================  ===================
+=====  =====  =======  =======  ======  =======  ===============  ===============  ========
+N      goals  compile  realiz.  states  total_s  reaction median  against slugs    strategy
+=====  =====  =======  =======  ======  =======  ===============  ===============  ========
+20     399    2.8 s    5.7 s    6,401   28.3 s   0.31 ms          5.2 / 11.5 s     auto
+20     399    3.7 s    5.1 s    6,401   25.8 s   0.70 ms          4.5 / 9.8 s      symbolic
+30     300    2.4 s    6.1 s    13,457  57.7 s   0.41 ms          5.8 / 11.2 s     auto
+=====  =====  =======  =======  ======  =======  ===============  ===============  ========
 
-(before the verifier's and the enumeration's rework: N = 20 145.8 s, N = 30 270.6 s in all.)
-Against slugs built from its public source, interleaved, same load: N = 30 median 12.6 s ours
-against 13.8 s slugs, N = 20 9.0 s against 13.8 s.
+(With the test suite beside it, load 2-4: N = 20 46.1 s in all, N = 30 61.4 s; before the
+verifier's and the enumeration's rework: 145.8 s and 270.6 s.)
 
 The issue's targets: N = 20 ``total_s`` under 60 s and ``reaction_median_ms`` under 5; N = 30
 present. Before the JSON the growth of each phase between consecutive sizes is printed; the last
