@@ -43,9 +43,11 @@ semantics, as in ``reference/synthesis.md``):
   (slugs 22,506); GenBuf 10 passes the 25,000 states of the default cap (more than 179,693
   states at 5 M transitions; slugs's explodes too) and runs symbolically: 543,723 states, built
   in about a second.
-* slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs --onlyRealizability``
-  as a whole process (parsing and BDD build included, so a little in slugs's disfavour), against
-  fprimepy's ``build_s + solve_s``; in the round robin after omega.
+* slugs, only if a ``slugs`` executable is on PATH (never required): ``slugs GAME.slugsin``
+  (without a strategy option slugs decides realizability only) as a whole process (parsing and
+  BDD build included, so a little in slugs's disfavour), against fprimepy's ``build_s +
+  solve_s``; in the round robin after omega. A run that prints no verdict is not compared: the
+  row's notes quote what slugs said.
 
 Headlines: ``solve_ratio_geomean``, the geometric mean of the per-game solve ratios (each game
 counts alike, however long it runs), ``strategy_ratio_geomean`` and ``relation_ratio_geomean``.
@@ -209,7 +211,7 @@ def _run_slugs(slugs: str, name: str, timeout: float) -> tuple[dict[str, Any], b
     start = time.perf_counter()
     try:
         done = subprocess.run(
-            [slugs, "--onlyRealizability", str(CORPUS / f"{name}.slugsin")],
+            [slugs, str(CORPUS / f"{name}.slugsin")],
             capture_output=True,
             text=True,
             timeout=timeout,
@@ -220,10 +222,10 @@ def _run_slugs(slugs: str, name: str, timeout: float) -> tuple[dict[str, Any], b
     seconds = time.perf_counter() - start
     text = done.stdout + done.stderr
     verdict = re.search(r"RESULT: Specification is (un)?realizable", text)
-    return {
-        "slugs_s": seconds,
-        "slugs_realizable": None if verdict is None else verdict.group(1) is None,
-    }, False
+    if verdict is None:  # it did not solve the game: no time to compare
+        last = text.strip().splitlines()[:2]
+        return {"slugs_error": " ".join(last)[:200] or f"exit {done.returncode}"}, False
+    return {"slugs_s": seconds, "slugs_realizable": verdict.group(1) is None}, False
 
 
 def _run(args: list[str], timeout: float) -> tuple[dict[str, Any], bool]:
@@ -347,6 +349,8 @@ def main() -> None:
             notes[name].add("VERDICTS DIFFER (fprimepy, omega)")
         if "slugs_realizable" in first and first["slugs_realizable"] != realizable:
             notes[name].add("VERDICTS DIFFER (fprimepy, slugs)")
+        if "slugs_error" in first:
+            notes[name].add(f"slugs gave no verdict: {first['slugs_error']}")
         if realizable and "explicit_s" in first and first.get("explicit_states") is None:
             notes[name].add(
                 f"explicit strategy > {args.max_states} states or > {args.max_transitions} transitions"
