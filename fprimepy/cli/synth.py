@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 
     from fprimepy.logic import GR1Game
     from fprimepy.synth import Solution
+    from fprimepy.verify import VerificationReport
 
 __all__ = ("register",)
 
@@ -220,9 +221,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.no_verify:
         from fprimepy.verify import verify
 
-        report = verify(game, automaton, semantics=args.semantics)
-        console.print(report)
-        if not report.ok:
+        if not _shown_ok(console, verify(game, automaton, semantics=args.semantics)):
             return EXIT_FAILURE
     if args.output:
         from fprimepy.formats import write_automaton
@@ -246,10 +245,14 @@ def _symbolic(console: Console, game: GR1Game, solution: Solution, args: argpars
     if not args.no_verify:
         from fprimepy.verify import verify_symbolic
 
-        report = verify_symbolic(game, controller, semantics=args.semantics)
-        console.print(report)
-        if not report.ok:
+        if not _shown_ok(console, verify_symbolic(game, controller, semantics=args.semantics)):
             return EXIT_FAILURE
     write_atomic(Path(args.symbolic), to_bdd_json(controller))
     console.print(f"symbolic strategy written to {args.symbolic}")
     return EXIT_OK
+
+
+def _shown_ok(console: Console, report: VerificationReport) -> bool:
+    """Print the verifier's report; whether the strategy passed."""
+    console.print(report)
+    return report.ok

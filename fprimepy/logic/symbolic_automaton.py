@@ -29,7 +29,7 @@ from fprimepy.logic.automaton import Automaton, AutState
 from fprimepy.logic.game import RegionEncoding
 from fprimepy.logic.types import StateId, VarName
 
-__all__ = ("Strategy", "SymbolicAutomaton", "open_manager", "primed")
+__all__ = ("Strategy", "SymbolicAutomaton", "first_assignment", "open_manager", "primed")
 
 Bdd: TypeAlias = Any
 """A ``dd`` BDD manager (dd ships no type stubs)."""
@@ -57,7 +57,7 @@ def open_manager() -> Bdd:
     return bdd
 
 
-def _first(bdd: Bdd, u: Node, order: Sequence[str]) -> dict[str, bool] | None:
+def first_assignment(bdd: Bdd, u: Node, order: Sequence[str]) -> dict[str, bool] | None:
     """The first assignment of ``order`` satisfying ``u`` in binary counting (false first)."""
     if u == bdd.false:
         return None
@@ -222,7 +222,7 @@ class SymbolicAutomaton:
         sensed_next = self._sensed(sensed)
         u = self.bdd.let({**values, **sensed_next}, self.moves[here.rank])
         free = tuple(primed(v) for v in self.env_vars if v not in sensed) + self.sys_next
-        move = _first(self.bdd, u, free)
+        move = first_assignment(self.bdd, u, free)
         if move is None:
             return None
         nxt = {**sensed_next, **move}
@@ -243,7 +243,7 @@ class SymbolicAutomaton:
             except KeyError:
                 return None
         for rank, reach in enumerate(self.reach):
-            found = _first(self.bdd, reach & where, self.names)
+            found = first_assignment(self.bdd, reach & where, self.names)
             if found is not None:
                 return self.number(rank, found)
         return None
@@ -273,7 +273,7 @@ class SymbolicAutomaton:
             within = self._within(outputs, d)
             best = None
             for rank, reach in enumerate(self.reach):
-                found = _first(bdd, reach & matching & within, self.names)
+                found = first_assignment(bdd, reach & matching & within, self.names)
                 if found is not None:
                     best = self.number(rank, found)
                     break
@@ -298,7 +298,7 @@ class SymbolicAutomaton:
         bdd = self.bdd
         for rank, (reach, moves) in enumerate(zip(self.reach, self.moves, strict=True)):
             stuck = reach & self.assumptions & ~bdd.exist(self.sys_next, moves)
-            found = _first(bdd, stuck, (*self.names, *self.env_next))
+            found = first_assignment(bdd, stuck, (*self.names, *self.env_next))
             if found is not None:
                 sid = self.number(rank, {v: found[v] for v in self.names})
                 assert sid is not None

@@ -24,7 +24,13 @@ from functools import partial
 
 from fprimepy.logic import And, Const, Formula, GR1Game, Iff, Implies, Next, Not, Or, Var
 from fprimepy.logic.game import Conjunct
-from fprimepy.logic.symbolic_automaton import Bdd, Node, SymbolicAutomaton, primed
+from fprimepy.logic.symbolic_automaton import (
+    Bdd,
+    Node,
+    SymbolicAutomaton,
+    first_assignment,
+    primed,
+)
 from fprimepy.logic.types import Semantics
 from fprimepy.verify.report import Problem, ProblemKind, VerificationReport, format_valuation
 
@@ -179,10 +185,9 @@ def _fair(
 
 
 def _example(bdd: Bdd, u: Node, names: Sequence[str]) -> dict[str, bool]:
-    found: dict[str, bool] = {}
-    for name in names:
-        low = bdd.let({name: False}, u)
-        found[name], u = (False, low) if low != bdd.false else (True, bdd.let({name: True}, u))
+    """The first valuation of ``names`` in ``u`` (which is not empty)."""
+    found = first_assignment(bdd, u, names)
+    assert found is not None
     return found
 
 
