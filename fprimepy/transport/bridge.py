@@ -9,7 +9,8 @@ the event loop. Two paths:
   the loop's thread waits for the reply of an outgoing sync call, it runs incoming work *inside the
   wait*, as a local chain of sync calls would run nested on one stack. So node A calling node B,
   whose handler calls back into A (a command that emits an event stamped by A's time source), does
-  not deadlock.
+  not deadlock. A loop that answers no calls (:attr:`LoopDispatcher.answering` is 0) has no such
+  work to run: its outgoing calls may wait inside Zenoh instead (one thread switch fewer).
 """
 
 from __future__ import annotations
@@ -51,6 +52,14 @@ class LoopDispatcher:
         self.loop = loop
         self._lock = threading.Lock()
         self._waits: list[queue.SimpleQueue[tuple[str, Any]]] = []
+        self.answering = 0
+        """How many endpoints (Zenoh queryables) hand incoming calls to this loop: while there are
+        none, no work can arrive that an outgoing call would have to run inside its wait."""
+
+    def answer(self, count: int) -> None:
+        """``count`` more (or, negative, fewer) endpoints answer calls on this loop."""
+        with self._lock:
+            self.answering += count
 
     def submit(self, work: Callable[[], None]) -> None:
         """Run ``work`` on the loop thread soon (any thread may call this)."""

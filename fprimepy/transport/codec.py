@@ -12,7 +12,10 @@ type byte, then the value.
 Message layouts (after the version byte)::
 
     one-way (async ports, events, telemetry):  U64 sender epoch, U64 sequence of the first message,
-                                               then per message: U32 length, arguments
+                                               then the messages, each framed: its arguments, and
+                                               before them a U32 length unless every argument is a
+                                               plain number or bool (then all messages of the
+                                               port have one size: no length is needed)
     request (sync and guarded ports):          arguments
     reply:                                      U8 status (0 ok, 1 error), result | U16-length text
 """
@@ -20,7 +23,6 @@ Message layouts (after the version byte)::
 from __future__ import annotations
 
 import enum
-import functools
 import struct
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -48,7 +50,7 @@ __all__ = (
     "encode_request",
 )
 
-WIRE_VERSION = 1
+WIRE_VERSION = 2
 """Bumped whenever a layout in this module changes; a receiver rejects any other version."""
 
 Encoder = Callable[[Any], bytes]
@@ -312,15 +314,9 @@ class PortCodec:
         self.port_type = port_type
         self.names = tuple(n for n, _ in port_type.arguments())
         self._args = tuple(_codec_of(a) for _, a in port_type.arguments())
-        plain = self._plain = _plain_struct(port_type.arguments())
-        # the fast paths of one-way batches (all arguments plain numbers): a message with its
-        # U32 length in one pack; every message of a batch in one unpack
-        self._framed: struct.Struct | None = None
-        self._records: struct.Struct | None = None
-        if plain is not None:
-            fmt = plain.format[1:]
-            self._framed = struct.Struct(">I" + fmt)
-            self._records = struct.Struct(">4x" + fmt)
+        # all arguments plain numbers: one pack per message, one unpack per batch, and in a
+        # one-way batch the messages follow one another with no length (they have one size)
+        self._plain = _plain_struct(port_type.arguments())
         returns = port_type.__port_returns__
         self.returns = returns
         self._result = _codec_of(returns) if returns is not None else (encode_any, decode_any)
@@ -338,10 +334,10 @@ class PortCodec:
         return b"".join(enc(v) for (enc, _), v in zip(self._args, args, strict=True))
 
     @property
-    def framed_struct(self) -> struct.Struct | None:
-        """The struct behind :attr:`framed_packer`: ``framed_struct.pack(framed_struct.size - 4,
-        *args)`` is ``framed_packer(*args)`` (one call fewer); ``None`` for other ports."""
-        return self._framed
+    def fixed_size(self) -> bool:
+        """Whether every message of the port has one size (all arguments plain numbers or
+        bools): in a one-way batch its messages are not framed by a length."""
+        return self._plain is not None
 
     @property
     def framed_packer(self) -> Callable[..., bytes] | None:
@@ -349,28 +345,19 @@ class PortCodec:
         arguments (``packer(*args)``) into the same bytes as :meth:`encode_framed`, raising
         ``struct.error`` where :meth:`encode_framed` would raise (call it then for the error);
         ``None`` for other ports."""
-        framed = self._framed
-        if framed is None:
-            return None
-        return functools.partial(framed.pack, framed.size - 4)
+        plain = self._plain
+        return None if plain is None else plain.pack
 
     def encode_framed(self, args: tuple[Any, ...]) -> bytes:
-        """One message of a one-way batch: ``U32 length`` + :meth:`encode_args` (see
-        :func:`encode_framed_batch`)."""
-        framed = self._framed
-        if framed is not None and len(args) == len(self._args):
-            try:
-                return framed.pack(framed.size - 4, *args)
-            except struct.error:
-                pass  # encode_args raises the error
+        """One message as it travels in a one-way batch (:func:`encode_framed_batch`): the
+        :meth:`encode_args` bytes, after a ``U32 length`` unless the port is :attr:`fixed_size`."""
         body = self.encode_args(args)
-        return _U32.pack(len(body)) + body
+        return body if self._plain is not None else _U32.pack(len(body)) + body
 
     def decode_batch_args(self, data: bytes) -> list[tuple[Any, ...]] | None:
-        """The arguments of every message of a one-way batch, at once: for a port whose arguments
-        are all plain numbers when every message has exactly their size; ``None`` otherwise (then
-        :func:`decode_batch`, and :meth:`decode_args` for each body). The header is not read
-        (:func:`decode_batch_header`)."""
+        """The arguments of every message of a one-way batch of a :attr:`fixed_size` port, at
+        once; ``None`` for other ports (then :func:`decode_batch`, and :meth:`decode_args` for
+        each body). The header is not read (:func:`decode_batch_header`)."""
         arguments = self.iter_batch_args(data)
         return None if arguments is None else list(arguments)
 
@@ -378,21 +365,17 @@ class PortCodec:
         """Like :meth:`decode_batch_args`, but an iterator: the batch is checked at once, each
         message unpacked (in C) only when it is taken, so a batch waiting in a queue is its
         bytes, not a tuple per message. ``operator.length_hint`` of it is the number of
-        messages left."""
-        records = self._records
-        if records is None:
+        messages left. A batch that is not a whole number of messages is a :class:`WireError`."""
+        plain = self._plain
+        if plain is None:
             return None
         view = memoryview(data)[_HEADER.size :]
-        size = records.size
-        count, odd = divmod(len(view), size)
-        if odd:
-            return None
-        # every record's length prefix is its body's size: compared a byte column at a time
-        # (``data[k::size]``, one C operation each) rather than unpacked record by record
-        for k, byte in enumerate(_U32.pack(size - 4), start=_HEADER.size):
-            if data[k::size] != bytes((byte,)) * count:
-                return None
-        return records.iter_unpack(view)
+        if len(view) % plain.size:
+            raise WireError(
+                f"a batch of {len(view)} bytes is not a whole number of {plain.size}-byte "
+                f"{self.port_type.__name__} messages"
+            )
+        return plain.iter_unpack(view)
 
     def decode_args(self, data: bytes, offset: int = 0) -> tuple[Any, ...]:
         plain = self._plain
@@ -448,7 +431,8 @@ def encode_batch(epoch: int, first_seq: int, bodies: list[bytes]) -> bytes:
 
 
 def encode_framed_batch(epoch: int, first_seq: int, framed: list[bytes]) -> bytes:
-    """:func:`encode_batch` of messages already framed by :meth:`PortCodec.encode_framed`."""
+    """A one-way batch of messages framed by :meth:`PortCodec.encode_framed` (for a port that is
+    not :attr:`~PortCodec.fixed_size`, the same bytes as :func:`encode_batch` of their bodies)."""
     return _HEADER.pack(WIRE_VERSION, epoch, first_seq) + b"".join(framed)
 
 

@@ -105,7 +105,6 @@ BATCH = 256
 """The most one-way messages of one connection that leave in one publication."""
 _ONE_WAY_PATTERN_PORTS = (Log, Tlm, CmdReg)
 
-_NO_VALUE: Any = object()  # a call of a one-argument port without its argument
 
 _links: weakref.WeakKeyDictionary[Any, NodeLink] = weakref.WeakKeyDictionary()
 
@@ -207,9 +206,8 @@ class OneWayProxy:
         from call to call, so that an async port call costs little more than the hand-written
         batching of the transport benchmark's bare Zenoh twin."""
         pack, encode, echo, pending = self._pack, self.codec.encode_framed, self.echo, self.pending
-        framed = self.codec.framed_struct
-        if framed is not None and echo is None and len(self.codec.names) == 1:
-            return self._sender_of_one(framed)
+        if pack is not None and echo is None and len(self.codec.names) == 1:
+            return self._sender_of_one(pack)
 
         def send(*args: Any) -> None:
             if echo is not None:
@@ -233,18 +231,16 @@ class OneWayProxy:
 
         return send
 
-    def _sender_of_one(self, framed: struct.Struct) -> Callable[..., None]:
-        """:meth:`_sender` for a port of one plain-number argument (the common case): called
-        with exactly one, it makes no tuple of arguments and packs in one C call; called
-        otherwise, the codec raises its error as for any port."""
-        fpack, size, encode = framed.pack, framed.size - 4, self.codec.encode_framed
-        pending = self.pending
+    def _sender_of_one(self, pack: Callable[[Any], bytes]) -> Callable[[Any], None]:
+        """:meth:`_sender` for a port of one plain-number argument (the common case): it takes
+        exactly one argument (another number of them is a ``TypeError`` that names the output,
+        ``source.dataOut[0]() takes 1 positional argument but 2 were given``), makes no tuple of
+        arguments and packs in one C call."""
+        encode, pending = self.codec.encode_framed, self.pending
 
-        def send(value: Any = _NO_VALUE, /, *more: Any) -> None:
-            if more or value is _NO_VALUE:
-                encode((value, *more) if value is not _NO_VALUE else more)  # raises TypeError
+        def send(value: Any, /) -> None:
             try:
-                body = fpack(size, value)
+                body = pack(value)
             except struct.error:
                 body = encode((value,))  # raises the codec's error
             if not self.online:
@@ -257,6 +253,7 @@ class OneWayProxy:
             elif count >= BATCH:
                 self.send_pending()
 
+        send.__name__ = send.__qualname__ = self.name
         return send
 
     def refresh(self) -> None:
@@ -326,6 +323,18 @@ class CallProxy:
         self.failed += 1
         return exc
 
+    def _wait_in_zenoh(self, payload: bytes) -> tuple[str, Any]:
+        """The call's outcome, waited for in Zenoh's reply channel, whose receive releases the GIL
+        and wakes on the reply: a thread switch fewer than a reply callback handing it over.
+        Only for a loop that answers no calls (``LoopDispatcher.answering`` is 0), since nothing
+        else runs meanwhile. Zenoh ends the query after the querier's timeout (a ``Timeout``
+        error reply)."""
+        for reply in self.querier.get(payload=payload):
+            if reply.ok is not None:
+                return _REPLY, reply.ok.payload.to_bytes()
+            return _ERROR, reply.err.payload.to_string()
+        return _DONE, None
+
     def __call__(self, *args: Any) -> Any:
         import zenoh
 
@@ -355,7 +364,13 @@ class CallProxy:
                 zenoh.handlers.Callback(on_reply, on_done, indirect=False), payload=payload
             )
 
-        outcome = link.dispatcher.wait(start, timeout + 0.5) if link.dispatcher else None
+        dispatcher = link.dispatcher
+        outcome: tuple[str, Any] | None = None
+        if dispatcher is not None:
+            if dispatcher.answering:
+                outcome = dispatcher.wait(start, timeout + 0.5)
+            else:
+                outcome = self._wait_in_zenoh(payload)
         if outcome is None or (outcome[0] == _ERROR and outcome[1] == "Timeout"):
             raise self._fail(
                 CallTimeoutError(
@@ -488,6 +503,7 @@ class NodeLink:
         self.monitor: TransportMonitor | None = None
         self.loop: asyncio.AbstractEventLoop | None = None
         self.dispatcher: LoopDispatcher | None = None
+        self._answering = 0  # this link's share of dispatcher.answering
         self.session: Any = None
         self._on_status = on_status or (lambda _: None)
         self._one_way: list[OneWayProxy] = []
@@ -661,6 +677,8 @@ class NodeLink:
                 key_expr, zenoh.handlers.Callback(on_query, indirect=False), complete=True
             )
         )
+        dispatcher.answer(1)
+        self._answering += 1
 
     def _answer(self, codec: PortCodec, target: Callable[..., Any], payload: bytes) -> bytes:
         try:
@@ -862,6 +880,9 @@ class NodeLink:
 
     def _close_session(self) -> None:
         self._withdraw()
+        if self.dispatcher is not None:
+            self.dispatcher.answer(-self._answering)
+        self._answering = 0
         for entity in reversed(self._declared):
             try:
                 entity.undeclare()

@@ -27,12 +27,15 @@ from fprimepy.transport import WIRE_VERSION, PortCodec, WireError
 from fprimepy.transport.codec import (
     decode_any,
     decode_batch,
+    decode_batch_header,
     decode_reply,
     encode_any,
     encode_batch,
+    encode_framed_batch,
     encode_reply_error,
     encode_reply_ok,
 )
+from tests.transport.parts import Add, Count
 
 
 @pytest.mark.parametrize(
@@ -122,3 +125,36 @@ def test_a_value_that_cannot_cross_nodes_is_named() -> None:
         encode_any(object())
     with pytest.raises(TypeError, match="port Signal takes 3 argument"):
         PortCodec(Signal).encode_args(("a",))
+
+
+def test_a_batch_of_plain_number_messages_has_no_lengths_between_them() -> None:
+    codec = PortCodec(Add)  # two I32 arguments
+    assert codec.fixed_size
+    framed = [codec.encode_framed((1, -2)), codec.encode_framed((3, 4))]
+    assert framed[0] == b"\x00\x00\x00\x01\xff\xff\xff\xfe"  # the arguments, nothing else
+    assert codec.framed_packer is not None and codec.framed_packer(1, -2) == framed[0]
+    batch = encode_framed_batch(5, 9, framed)
+    assert len(batch) == 17 + 16  # header (version, epoch, sequence) and two 8-byte messages
+    assert decode_batch_header(batch) == (5, 9)
+    assert codec.decode_batch_args(batch) == [(1, -2), (3, 4)]
+
+
+def test_a_batch_that_is_not_whole_messages_is_a_wire_error_naming_the_port() -> None:
+    batch = encode_framed_batch(1, 1, [PortCodec(Count).encode_framed((7,))])
+    with pytest.raises(WireError, match="5 bytes is not a whole number of 4-byte Count messages"):
+        PortCodec(Count).decode_batch_args(batch + b"\x00")
+
+
+def test_other_ports_frame_each_message_with_its_length() -> None:
+    codec = PortCodec(Signal)
+    assert not codec.fixed_size and codec.framed_packer is None
+    body = codec.encode_args(("a", True, "p1"))
+    batch = encode_framed_batch(2, 3, [codec.encode_framed(("a", True, "p1"))])
+    assert batch == encode_batch(2, 3, [body])
+    assert codec.iter_batch_args(batch) is None
+    assert decode_batch(batch).bodies == [body]
+
+
+def test_a_plain_number_out_of_its_range_is_named_with_the_port() -> None:
+    with pytest.raises(ValueError, match=r"port Count: .*format requires"):
+        PortCodec(Count).encode_framed((2**32,))

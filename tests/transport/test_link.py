@@ -71,6 +71,20 @@ async def test_async_messages_arrive_in_order(node: Any) -> None:
         await until(lambda: b["server"].counts == [0, 1, 2])
 
 
+async def test_a_bad_call_of_a_remote_async_port_raises_in_the_caller_and_sends_nothing(
+    node: Any,
+) -> None:
+    async with node("b") as (b, _), node("a") as (a, link):
+        assert await link.wait_for_peers(5.0)
+        count = a["client"].countOut[0]
+        with pytest.raises(TypeError, match=r"client\.countOut\[0\]\(\) takes 1 positional"):
+            count(1, 2)
+        with pytest.raises(ValueError, match="port Count: "):
+            count(-1)
+        count(5)
+        await until(lambda: b["server"].counts == [5])
+
+
 async def test_queue_full_on_arrival_applies_the_receiving_ports_drop_policy(node: Any) -> None:
     async with node("b") as (b, _), node("a") as (a, link):
         assert await link.wait_for_peers(5.0)

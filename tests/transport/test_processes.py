@@ -15,7 +15,7 @@ import pytest
 from fprimepy.core.clock import VirtualClock
 from fprimepy.core.fw import EventRecord
 from fprimepy.topology import Deployment, load_topology
-from fprimepy.transport import CallTimeoutError, NodeConfig, NodeLink, plan_node
+from fprimepy.transport import CallTimeoutError, NodeConfig, NodeLink, RemoteCallError, plan_node
 from tests.transport.conftest import PAIR, free_port
 from tests.transport.nodes import NodeProcess, processes
 from tests.transport.parts import Client
@@ -245,9 +245,18 @@ def test_a_robot_killed_and_restarted_rejoins_the_mission(team: Path) -> None:
             assert node.stop() == 0, node.output
 
 
-def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(tmp_path: Path) -> None:
+# node a answers calls (server.echoOut -> helper.echoIn): its calls wait on the loop's thread,
+# ready to run calls into it; without that connection, nothing can call into node a, and its calls
+# wait inside Zenoh. Both waits give the same results and errors.
+CALLING_ONLY = PAIR.replace("  - server.echoOut -> helper.echoIn\n", "")
+
+
+@pytest.mark.parametrize(("text", "answering"), [(PAIR, 1), (CALLING_ONLY, 0)])
+def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(
+    tmp_path: Path, text: str, answering: int
+) -> None:
     path = tmp_path / "pair.yaml"
-    path.write_text(PAIR, encoding="utf-8")
+    path.write_text(text, encoding="utf-8")
     topology = load_topology(path)
     a, b = free_port(), free_port()
     root = Path(__file__).resolve().parents[2]
@@ -266,8 +275,14 @@ def test_a_sync_call_to_a_frozen_peer_fails_within_its_timeout(tmp_path: Path) -
             client = dep["client"]
             assert isinstance(client, Client)
             async with link, dep.running():
+                assert link.dispatcher is not None
+                assert link.dispatcher.answering == answering
                 assert await link.wait_for_peers(15.0)
                 assert client.addOut(1, 2) == 3
+                with pytest.raises(
+                    RemoteCallError, match=r"server\.addIn\[0\] on node b: ZeroDivision"
+                ):
+                    client.addOut(1, 0)
                 peer.proc.send_signal(signal.SIGSTOP)  # present, but answers nothing
                 try:
                     start = time.monotonic()
