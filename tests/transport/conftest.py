@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from fprimepy.pipeline import StrategyKind
 from fprimepy.topology import Deployment, load_topology
 from fprimepy.topology.build import Topology
 from fprimepy.transport import NodeConfig, NodeLink, plan_node
@@ -33,17 +34,29 @@ connections:
 """
 
 
-@pytest.fixture(scope="session")
-def team(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def _split_team(folder: Path, strategy: StrategyKind) -> Path:
     from fprimepy.codegen.team import generate_team
     from fprimepy.transport import assign_nodes
 
-    folder = tmp_path_factory.mktemp("team")
-    generate_team(ROOT / "specs" / "rescap-rescar" / "team.yaml", folder, autostart=0.5)
+    generate_team(
+        ROOT / "specs" / "rescap-rescar" / "team.yaml", folder, autostart=0.5, strategy=strategy
+    )
     split = folder / "split.yaml"
     assign_nodes(folder / "topology.yaml", split)
     speed_up(split)
     return split
+
+
+@pytest.fixture(scope="session")
+def team(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The ResCap + ResCar team, split over the nodes ground, rescap and rescar."""
+    return _split_team(tmp_path_factory.mktemp("team"), "auto")
+
+
+@pytest.fixture(scope="session")
+def symbolic_team(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """:func:`team` with both robots on symbolic (BDD) strategies."""
+    return _split_team(tmp_path_factory.mktemp("symbolic-team"), "symbolic")
 
 
 def free_port() -> int:

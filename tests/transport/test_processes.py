@@ -111,7 +111,14 @@ def robots_running(ground: NodeProcess, times: int = 1) -> None:
     ground.wait_for("resCarExecutor.SHOW_TRANSITION", 40.0, times=times)
 
 
-def test_mission_across_three_processes_behaves_as_in_one_process(team: Path) -> None:
+@pytest.mark.parametrize("teams", ["team", "symbolic_team"])
+def test_mission_across_three_processes_behaves_as_in_one_process(
+    teams: str, request: pytest.FixtureRequest
+) -> None:
+    team: Path = request.getfixturevalue(teams)
+    if teams == "symbolic_team":  # each robot's node loads its BDD strategy
+        config = sorted(p.name for p in team.parent.glob("*/config/strategy*"))
+        assert config == ["strategy.bdd.json", "strategy.bdd.json"], config
     expected = in_one_process(team)
     assert expected["resCarExecutor"][-1] == (
         "ENV_UPDATE: >> [ResCar] Environment Sensor Updates: find_casualty = 0"
