@@ -114,10 +114,15 @@ class Component:
         self._started = False
         self._blocked_on: list[MessageQueue] = []
         self.current_command: tuple[int, int] | None = None
+        # Bound ports, channels and parameters are set as instance attributes (shadowing the
+        # class's descriptors), never through ``self.__dict__``: on CPython 3.11, touching an
+        # instance's ``__dict__`` turns it into a real dict, and every attribute access of the
+        # component (a handler's ``self.count += 1``) becomes about three times slower.
         self._targets: dict[str, list[Callable[..., Any] | None]] = {}
+        self._outputs: dict[str, OutputPort] = {}
         for out in model.outputs.values():
             self._targets[out.name] = [None] * out.size
-            self.__dict__[out.name] = bind_output(out, name, self._targets[out.name])
+            self._bind(out.name, bind_output(out, name, self._targets[out.name]))
         self._commands: dict[int, CommandSpec] = {
             base_id + (c.opcode or 0): c for c in model.commands.values()
         }
@@ -126,12 +131,12 @@ class Component:
         for ch in model.channels.values():
             channel = Channel(self, ch, base_id + (ch.id or 0))
             self.channels[ch.name] = channel
-            self.__dict__[ch.name] = channel
+            setattr(self, ch.name, channel)
         self.params: dict[str, Parameter] = {}
         for p in model.params.values():
             param = Parameter(p, base_id + (p.id or 0))
             self.params[p.name] = param
-            self.__dict__[p.name] = param
+            setattr(self, p.name, param)
         self._queue: MessageQueue | None = (
             MessageQueue(queue_size) if self.kind != "passive" else None
         )
@@ -269,11 +274,14 @@ class Component:
                 f"{self.name}.{port} has {len(targets)} port(s); index {index} is out of range"
             )
         targets[index] = target
-        self.__dict__[port] = bind_output(self.model.outputs[port], self.name, targets)
+        self._bind(port, bind_output(self.model.outputs[port], self.name, targets))
+
+    def _bind(self, port: str, bound: OutputPort) -> None:
+        self._outputs[port] = bound
+        setattr(self, port, bound)
 
     def output(self, port: str) -> OutputPort:
-        bound: OutputPort = self.__dict__[port]
-        return bound
+        return self._outputs[port]
 
     def _guarded(self, port: str, handler: Callable[..., Any], *args: Any) -> Any:
         if self._guard_held:
@@ -371,14 +379,14 @@ class Component:
 
     def register_commands(self) -> None:
         """Send every opcode out of ``cmdRegOut`` (F Prime's ``regCommands()``)."""
-        reg = self.__dict__.get("cmdRegOut")
+        reg = self._outputs.get("cmdRegOut")
         if reg is not None and reg.is_connected():
             for opcode in self._commands:
                 reg(opcode)
 
     def load_parameters(self) -> None:
         """Read every parameter through ``prmGetOut`` (F Prime's ``loadParameters()``)."""
-        get = self.__dict__.get("prmGetOut")
+        get = self._outputs.get("prmGetOut")
         for param in self.params.values():
             param.value, param.valid = param.spec.default, ParamValid.DEFAULT
             if get is None or not get.is_connected():
@@ -534,7 +542,7 @@ class Component:
         return CmdResponse.OK if result is None else CmdResponse(result)
 
     def _respond(self, opcode: int, seq: int, response: CmdResponse) -> None:
-        out = self.__dict__.get("cmdResponseOut")
+        out = self._outputs.get("cmdResponseOut")
         if out is not None and out.is_connected():
             out(opcode, seq, response)
 
@@ -549,7 +557,7 @@ class Component:
         self.parameter_updated(name)
 
     def _prm_save(self, name: str) -> None:
-        out = self.__dict__.get("prmSetOut")
+        out = self._outputs.get("prmSetOut")
         if out is None or not out.is_connected():
             raise CommandError(
                 CmdResponse.EXECUTION_ERROR, f"{self.name}.prmSetOut is not connected"
@@ -561,7 +569,7 @@ class Component:
     def time(self) -> Time:
         """The current time: from ``timeGetOut`` when connected, else the runtime clock's
         workstation time (as the time source gives)."""
-        get = self.__dict__["timeGetOut"]
+        get = self._outputs["timeGetOut"]
         if get.connected[0]:
             t: Time = get()
             return t
@@ -579,7 +587,7 @@ class Component:
             args,
             spec.text(args),
         )
-        out = self.__dict__["logOut"]
+        out = self._outputs["logOut"]
         if out.connected[0]:
             out(record)
         elif self.runner is not None:
@@ -600,7 +608,7 @@ class Component:
         return False
 
     def _emit_telemetry(self, channel: Channel, value: Any) -> None:
-        out = self.__dict__["tlmOut"]
+        out = self._outputs["tlmOut"]
         if out.connected[0]:
             out(TlmRecord(channel.id, self.name, channel.spec.name, self.time(), value))
 
