@@ -10,6 +10,11 @@ baseline):
   ``asyncio.Queue`` producer/consumer pair of the same capacity (target ratio >= 0.5);
 * ``sync_call_ns``: nanoseconds per sync port call (output port -> the target's handler), against
   a direct call of the same bound method (best of 5 loops on each side; target ratio <= 3);
+* ``attribute_ns``: nanoseconds per ``self.total += 1`` on a component (the attribute update
+  of a handler), against the same on a plain object with as many instance attributes (best of
+  5 loops on each side; target ratio <= 1.5). It guards the component's layout: on CPython 3.11
+  an instance whose ``__dict__`` has been touched loses its specialised attribute access, and
+  a component built that way took 3 times the plain object's 47 ns;
 * ``start_1000_s``: seconds to load the YAML topology of 1,000 active instances and 3,000
   connections, check it and start it (every instance's task running), against creating 1,000
   ``asyncio.Queue`` s (size 8), wiring 3,000 references between them and starting 1,000 tasks
@@ -20,7 +25,8 @@ baseline):
   as ``start_1000_s``).
 
 With ``--instances N`` the last two are ``start_N_s`` and ``stop_N_s``. The last line is the JSON
-summary; ``async_ratio``, ``sync_overhead`` and ``start_1000_s`` (ours) stay top-level keys.
+summary; ``async_ratio``, ``sync_overhead``, ``attribute_ratio`` and ``start_1000_s`` (ours)
+stay top-level keys.
 """
 
 from __future__ import annotations
@@ -165,6 +171,32 @@ def sync_calls(n: int) -> tuple[Callable[[], float], Callable[[], float]]:
     return best(direct), best(via_port)
 
 
+def attribute_updates(n: int) -> tuple[Callable[[], float], Callable[[], float]]:
+    """Nanoseconds per ``obj.total += 1``, best of 5 loops of ``n``: (a plain object with as
+    many instance attributes as a component, a component)."""
+    count = len(
+        vars(Target("counted"))
+    )  # vars() touches that one's __dict__, not the measured one's
+    component = Target("target")
+
+    class Plain:
+        def __init__(self) -> None:
+            for i in range(count - 1):
+                setattr(self, f"a{i}", i)
+            self.total = 0
+
+    def loop(obj: Any) -> Callable[[], float]:
+        def run() -> float:
+            start = time.perf_counter()
+            for _ in range(n):
+                obj.total += 1
+            return time.perf_counter() - start
+
+        return lambda: min(run() for _ in range(5)) / n * 1e9
+
+    return loop(Plain()), loop(component)
+
+
 BIG_COMPONENT = """
 from fprimepy import ActiveComponent, Port, async_input, output
 
@@ -270,6 +302,7 @@ def main() -> None:
     load_start = Load.now()
     n = args.instances
     direct, via_port = sync_calls(args.calls)
+    plain, component = attribute_updates(args.calls)
     with tempfile.TemporaryDirectory() as tmp:
         path = write_big_topology(Path(tmp), n)
         ours = Phases(lambda: asyncio.run(start_big(path, n)))
@@ -283,6 +316,7 @@ def main() -> None:
                     lambda: asyncio.run(ports_rate(args.messages)),
                 ),
                 "sync_call_ns": ("ns", direct, via_port),
+                "attribute_ns": ("ns", plain, component),
                 f"start_{n}_s": ("s", bare.start, ours.start),
                 f"stop_{n}_s": ("s", bare.stop, ours.stop),
             },
@@ -297,6 +331,7 @@ def main() -> None:
         args.reps,
         async_ratio=round(comparisons["async_msgs_per_s"].ratio or 0.0, 3),
         sync_overhead=round(comparisons["sync_call_ns"].ratio or 0.0, 3),
+        attribute_ratio=round(comparisons["attribute_ns"].ratio or 0.0, 3),
         **{f"start_{n}_s": round(start_figure.ours, 3)},
         messages=args.messages,
         calls=args.calls,
