@@ -17,19 +17,22 @@ baseline by :func:`harness.compare` (baseline then ours, then ours then baseline
   fprimepy's codec does) and publishes every 256 as one ``put``; the peer's subscriber callback
   unpacks each U32 and calls a handler per message.
   ``throughput_ratio`` = ours / baseline, target >= 0.5. Measured on 2 shared vCPUs (load
-  average 1.4 to 2.8), ``--reps 3``, eight runs: 0.53 to 0.69, median 0.61 (ours 730k to 880k
-  msg/s, the baseline 1.2M to 1.4M); before messages of plain numbers went unframed and the
-  one-argument sender took exactly one argument, 0.52 to 0.59 in the same hour (0.47 to 0.57
-  the session before); it was 0.12 when each message was queued on its own. Both sides are
-  CPU-bound on two cores: per message, node ``a`` spends about 1.0 us of CPU against the
-  twin's 0.6, node ``b`` 1.2 us against 0.6 (a port call through ``functools.partial``, a
-  handler called with its index).
+  average 0.9 to 2.9; the machine's speed itself varied twofold within the hour), ``--reps 3``,
+  seven runs: 0.59 to 0.82, median 0.65 (ours 460k to 960k msg/s, the baseline 680k to 1.4M).
+  Before this, in the same hours: 0.53 to 0.69 (median 0.61) with components still built
+  through their ``__dict__`` (every attribute access of a handler about 3 times slower on
+  CPython 3.11), 0.52 to 0.59 with messages of plain numbers still framed by a length and the
+  one-argument sender taking ``*args``; it was 0.12 when each message was queued on its own.
+  Both sides are CPU-bound on two cores: per message, node ``a`` spends about 1.1 us of CPU
+  against the twin's 0.7, node ``b`` 1.1 us against 0.7 (a port call through an
+  ``OutputPort``, a handler called through a ``functools.partial`` with its index).
 * ``throughput_unbatched`` (msg/s): ours again against bare Zenoh with one ``put`` per message (the
   baseline this benchmark used to have; shown for reference, no target).
 * ``rtt`` (ms, lower is better): median round trip, over ``--calls`` calls, of a sync port call
   with a U32 result from ``a`` to ``b``, against a bare blocking Zenoh ``get`` answered in the
   peer's queryable callback. ``rtt_ratio`` = ours / baseline, target <= 2; ``rtt_ms`` is ours.
-  Measured in the same runs: 1.15 to 1.57, median 1.36 (ours 0.52 to 0.59 ms); 1.76 to 2.17
+  Measured in the same runs: 1.11 to 1.99, median 1.39 (ours 0.50 to 1.33 ms: the high
+  figures in the machine's slow spells, when the baseline took 0.7 ms too); 1.40 to 2.17
   before node ``a``, which answers no calls, waited for its replies inside Zenoh (a reply
   callback handing each reply to the waiting thread cost a thread switch, about 0.1 ms here).
 
