@@ -29,9 +29,12 @@ from tests.cpp.conftest import Build, FprimeTools
 pytestmark = pytest.mark.slow
 
 SHOW = re.compile(r"State #(\d+) === (.*)\.$")
-# SET_ENV at these seconds after the deployment starts, mid-way between two transitions (a move
-# takes 5 s from the latest change: 9, 14, 19, then 16.5 + 5 = 21.5, 26.5)
+# SET_ENV aimed at these seconds after the deployment starts, mid-way between two transitions (a
+# move takes 5 s from the latest change: 9, 14, then 16.5 + 5 = 21.5, 26.5)
 ENEMY_AT, CASUALTY_AT, RUN_FOR = 16.5, 24.0, 40.0
+# a command that reaches the binary this close to one of its transitions could fall on either side
+# of it in the Python run: the run is repeated
+CLEARANCE = 0.5
 
 
 def _names(dictionary: dict[str, list[dict[str, object]]], kind: str, key: str) -> dict[str, int]:
@@ -169,8 +172,8 @@ def _cpp_run(tools: FprimeTools, build: Build, folder: Path) -> list[dict[str, s
             env=tools.env(),
         )
 
-        def send(sensor: str) -> None:
-            subprocess.run(
+        def send(sensor: str) -> subprocess.Popen[bytes]:
+            return subprocess.Popen(
                 [
                     str(tools.bin / "fprime-cli"),
                     "command-send",
@@ -180,17 +183,17 @@ def _cpp_run(tools: FprimeTools, build: Build, folder: Path) -> list[dict[str, s
                     "true",
                     *cli,
                 ],
-                capture_output=True,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
                 env=tools.env(),
-                timeout=60,
-                check=True,
             )
 
         latency = 0.0
         for _ in range(2):  # before the binary is up: how long fprime-cli takes to send (warm)
-            latency = time.monotonic()
-            send("enemy")
-            latency = time.monotonic() - latency
+            sent = time.monotonic()
+            assert send("enemy").wait(timeout=60) == 0
+            latency = max(latency, time.monotonic() - sent)
+        senders: list[subprocess.Popen[bytes]] = []
         app = subprocess.Popen(
             [str(build.binary), "-a", "127.0.0.1", "-p", str(port)],
             cwd=folder,
@@ -203,12 +206,15 @@ def _cpp_run(tools: FprimeTools, build: Build, folder: Path) -> list[dict[str, s
             for at, sensor in ((ENEMY_AT, "enemy"), (CASUALTY_AT, "ground_casualty")):
                 time.sleep(max(0.0, began + at - latency - time.monotonic()))
                 # fprime-cli 3.5 command-send now and then loses its command (it exits as soon as
-                # it has published it): send twice; a repeated SET_ENV changes nothing.
-                sent = time.monotonic()
-                send(sensor)
-                latency = time.monotonic() - sent
-                send(sensor)
+                # it has published it), two sent together as often as one: three, 0.7 s apart (the
+                # Python run takes the first that arrived; a repeated SET_ENV changes nothing)
+                for copy in range(3):
+                    senders.append(send(sensor))
+                    if copy < 2:
+                        time.sleep(0.7)
             time.sleep(max(0.0, began + RUN_FOR - time.monotonic()))
+            for sender in senders:
+                sender.wait(timeout=60)
         finally:
             app.send_signal(signal.SIGINT)
             app.wait(timeout=20)
@@ -220,14 +226,16 @@ def _cpp_run(tools: FprimeTools, build: Build, folder: Path) -> list[dict[str, s
     return [json.loads(line) for line in lines if line.startswith("{")]
 
 
-def _python_run(deployment: Path, folder: Path) -> list[tuple[int, str]]:
+def _python_run(
+    deployment: Path, folder: Path, arrived: dict[str, float]
+) -> tuple[list[tuple[int, str]], list[float]]:
+    """The Python deployment in the simulator, its sensors set at the seconds ``arrived``: the
+    states it shows, and the seconds it shows them at (from its first event, at its start)."""
     scenario = folder / "scenario.yaml"
-    scenario.write_text(
-        f"duration: {RUN_FOR}\ntimeline:\n"
-        f"  - {{at: {ENEMY_AT}, set: {{enemy: true}}}}\n"
-        f"  - {{at: {CASUALTY_AT}, set: {{ground_casualty: true}}}}\n",
-        encoding="utf-8",
+    timeline = "".join(
+        f"  - {{at: {at:.2f}, set: {{{sensor}: true}}}}\n" for sensor, at in arrived.items()
     )
+    scenario.write_text(f"duration: {RUN_FOR}\ntimeline:\n{timeline}", encoding="utf-8")
     run = subprocess.run(
         [
             sys.executable,
@@ -247,45 +255,65 @@ def _python_run(deployment: Path, folder: Path) -> list[tuple[int, str]]:
         timeout=300,
         check=True,
     )
-    return [
-        (int(m.group(1)), m.group(2))
-        for line in run.stdout.splitlines()
-        if "resCapExecutor.SHOW_TRANSITION" in line and (m := SHOW.search(line))
-    ]
+    states, shown, first = [], [], None
+    for line in run.stdout.splitlines():
+        stamp = line.split(" ", 1)[0]
+        if not stamp.endswith("Z"):
+            continue
+        at = datetime.fromisoformat(stamp[:-1]).timestamp()
+        first = at if first is None else first
+        if "resCapExecutor.SHOW_TRANSITION" in line and (m := SHOW.search(line)):
+            states.append((int(m.group(1)), m.group(2)))
+            shown.append(at - first)
+    return states, shown
 
 
 def test_cpp_and_python_missions_show_the_same_transitions_through_fprime_gds(
     fprime_tools: FprimeTools, mission_build: Build, rescap_deployment: Path, tmp_path: Path
 ) -> None:
-    # the scenario's SET_ENVs must land in the same 5 s window between two transitions as in the
-    # Python run; on a loaded machine fprime-gds may send one late, and then the run is repeated
-    late: list[tuple[str, list[float]]] = []
-    for attempt in range(2):
+    # the Python run sets each sensor at the second its SET_ENV reached the binary (fprime-cli
+    # takes 1 to 4 s to send one on a loaded machine, and now and then loses one); a run where one
+    # never arrived, or arrived within CLEARANCE of a transition, is repeated
+    problems: list[str] = []
+    python: list[tuple[int, str]] = []
+    for attempt in range(3):
         run = tmp_path / f"run{attempt}"
         run.mkdir()
         events = _cpp_run(fprime_tools, mission_build, run)
         names = [e["name"] for e in events]
         assert "Mission.resCapExecutor.SHOW_TRANSITION" in names  # decoded by name by fprime-cli
-        seconds = [datetime.fromisoformat(e["time"]).timestamp() for e in events]
         start = float((run / "started").read_text(encoding="utf-8"))  # the binary's start
-        late = []
-        for sensor, at in (("enemy", ENEMY_AT), ("ground_casualty", CASUALTY_AT)):
+        seconds = [datetime.fromisoformat(e["time"]).timestamp() - start for e in events]
+        shown = [
+            t for e, t in zip(events, seconds, strict=True) if e["name"].endswith("TRANSITION")
+        ]
+        arrived: dict[str, float] = {}
+        problems = []
+        for sensor in ("enemy", "ground_casualty"):
             sent = [
-                t - start
+                t
                 for e, t in zip(events, seconds, strict=True)
                 if e["name"].endswith(("ENV_SET", "ENV_UPDATE"))
                 and f"{sensor} = " in e["display_text"]
             ]
-            if not (sent and abs(min(sent) - at) < 2.2):
-                late.append((sensor, sent))
-        if not late:
+            if sent:
+                arrived[sensor] = min(sent)
+            else:
+                problems.append(f"{sensor}: never arrived")
+        if problems:
+            continue
+        python, python_shown = _python_run(rescap_deployment, run, arrived)
+        for sensor, at in arrived.items():
+            near = [round(t, 2) for t in (*shown, *python_shown) if abs(at - t) < CLEARANCE]
+            if near:
+                problems.append(f"{sensor}: at {at:.2f} s, by transitions at {near} s")
+        if not problems:
             break
-    assert late == [], f"SET_ENV outside its window in both runs: {late}"
+    assert problems == [], f"no run with both commands clear of the transitions: {problems}"
     cpp = [
         (int(m.group(1)), m.group(2))
         for e in events
         if e["name"].endswith("SHOW_TRANSITION") and (m := SHOW.search(e["display_text"]))
     ]
-    python = _python_run(rescap_deployment, tmp_path)
     assert len(_collapse(python)) >= 4  # take-off, patrol, enemy, casualty
     assert _collapse(cpp) == _collapse(python)
