@@ -323,32 +323,13 @@ class CallProxy:
         self.failed += 1
         return exc
 
-    def _wait_in_zenoh(self, payload: bytes) -> tuple[str, Any]:
-        """The call's outcome, waited for in Zenoh's reply channel, whose receive releases the GIL
-        and wakes on the reply: a thread switch fewer than a reply callback handing it over.
-        Only for a loop that answers no calls (``LoopDispatcher.answering`` is 0), since nothing
-        else runs meanwhile. Zenoh ends the query after the querier's timeout (a ``Timeout``
-        error reply)."""
-        for reply in self.querier.get(payload=payload):
-            if reply.ok is not None:
-                return _REPLY, reply.ok.payload.to_bytes()
-            return _ERROR, reply.err.payload.to_string()
-        return _DONE, None
-
-    def __call__(self, *args: Any) -> Any:
+    def _wait_on_loop(
+        self, dispatcher: LoopDispatcher, payload: bytes, within: float
+    ) -> tuple[str, Any] | None:
+        """The call's outcome, handed over by a reply callback to the loop's thread, which runs
+        the calls coming into this loop meanwhile (:meth:`LoopDispatcher.wait`); ``None`` when
+        nothing came ``within`` seconds."""
         import zenoh
-
-        link = self.link
-        timeout = link.config.timeout
-        self.calls += 1
-        if self.querier is None or not link.present.get(self.peer, False):
-            raise self._fail(
-                PeerUnavailableError(
-                    f"{self.target} is on node {self.peer}, which is not reachable "
-                    f"(called from {output_name(self.connection)})"
-                )
-            )
-        payload = encode_request(self.codec.encode_args(args))
 
         def start(put: Callable[[tuple[str, Any]], None]) -> None:
             def on_reply(reply: Any) -> None:
@@ -364,11 +345,37 @@ class CallProxy:
                 zenoh.handlers.Callback(on_reply, on_done, indirect=False), payload=payload
             )
 
+        return dispatcher.wait(start, within)
+
+    def _wait_in_zenoh(self, payload: bytes) -> tuple[str, Any]:
+        """The call's outcome, waited for in Zenoh's reply channel, whose receive releases the GIL
+        and wakes on the reply: a thread switch fewer than :meth:`_wait_on_loop`. Only for a loop
+        that answers no calls (``LoopDispatcher.answering`` is 0), since nothing else runs
+        meanwhile. Zenoh ends the query after the querier's timeout (a ``Timeout`` error
+        reply)."""
+        for reply in self.querier.get(payload=payload):
+            if reply.ok is not None:
+                return _REPLY, reply.ok.payload.to_bytes()
+            return _ERROR, reply.err.payload.to_string()
+        return _DONE, None
+
+    def __call__(self, *args: Any) -> Any:
+        link = self.link
+        timeout = link.config.timeout
+        self.calls += 1
+        if self.querier is None or not link.present.get(self.peer, False):
+            raise self._fail(
+                PeerUnavailableError(
+                    f"{self.target} is on node {self.peer}, which is not reachable "
+                    f"(called from {output_name(self.connection)})"
+                )
+            )
+        payload = encode_request(self.codec.encode_args(args))
         dispatcher = link.dispatcher
         outcome: tuple[str, Any] | None = None
         if dispatcher is not None:
             if dispatcher.answering:
-                outcome = dispatcher.wait(start, timeout + 0.5)
+                outcome = self._wait_on_loop(dispatcher, payload, timeout + 0.5)
             else:
                 outcome = self._wait_in_zenoh(payload)
         if outcome is None or (outcome[0] == _ERROR and outcome[1] == "Timeout"):
